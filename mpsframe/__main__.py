@@ -1,0 +1,5 @@
+import sys
+
+from mpsframe.cli import main
+
+sys.exit(main())

@@ -1,0 +1,174 @@
+"""The ``mpsframe`` command line: parse, call the library, map errors to exit codes.
+
+Exit codes: 0 success, 2 bad input (config, files), 3 the run diverged.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+EXIT_OK, EXIT_INPUT, EXIT_DIVERGED = 0, 2, 3
+
+
+class InputError(Exception):
+    """A user error reported in one line with exit code 2."""
+
+
+def _load(args):
+    from mpsframe.config import load_config
+
+    return load_config(args.config, args.set)
+
+
+def cmd_run(args) -> int:
+    from mpsframe.output.hdf5 import OutputExistsError
+    from mpsframe.simulation import Simulation
+
+    config = _load(args)
+    sim = Simulation(config, output=args.output, overwrite=args.overwrite, progress=not args.quiet)
+    if sim.output_path.exists() and not args.overwrite:
+        raise InputError(f"output file exists: {sim.output_path} (use --overwrite to replace it)")
+    try:
+        result = sim.run()
+    except OutputExistsError as exc:
+        raise InputError(str(exc)) from None
+    rate = result.steps / result.wall_time if result.wall_time > 0 else 0.0
+    summary = (
+        f"{result.steps} steps to t = {result.time:.4g} s in {result.wall_time:.1f} s "
+        f"({rate:.1f} steps/s) -> {result.path}"
+    )
+    if result.status == "diverged":
+        print(f"mpsframe: {result.message}; frames so far kept in {result.path}", file=sys.stderr)
+        print(f"diverged: {summary}")
+        return EXIT_DIVERGED
+    print(f"{result.status}: {summary}")
+    return EXIT_OK
+
+
+def cmd_validate(args) -> int:
+    config = _load(args)
+    print(f"{args.config}: valid ({config.name})")
+    return EXIT_OK
+
+
+def cmd_show_config(args) -> int:
+    from mpsframe.config import dump_config
+
+    print(dump_config(_load(args)), end="")
+    return EXIT_OK
+
+
+def cmd_plugins(args) -> int:
+    from mpsframe.interfaces import INTERFACES
+    from mpsframe.registry import get_registry
+
+    registry = get_registry()
+    if args.json:
+        out = []
+        for slot in INTERFACES:
+            for name in registry.names(slot):
+                info = registry.info(slot, name)
+                out.append(
+                    {
+                        "slot": slot,
+                        "name": name,
+                        "package": info.package,
+                        "version": info.version,
+                        "plugin": info.plugin,
+                        "summary": info.cls.summary,
+                        "params": _param_table(info.cls),
+                    }
+                )
+        print(json.dumps(out, indent=2))
+        return EXIT_OK
+    for slot in INTERFACES:
+        names = registry.names(slot)
+        print(f"{slot}:")
+        if not names:
+            print("    (none installed)")
+        for name in names:
+            info = registry.info(slot, name)
+            pkg = f"{info.package} {info.version}".strip()
+            print(f"    {name:<22} [{pkg}]  {info.cls.summary}")
+            for pname, default, desc in _param_table(info.cls):
+                print(f"        {pname} = {default}" + (f"  # {desc}" if desc else ""))
+    return EXIT_OK
+
+
+def _param_table(cls) -> list:
+    rows = []
+    for pname, field in cls.Params.model_fields.items():
+        default = field.default if not field.is_required() else "(required)"
+        rows.append(
+            [pname, repr(default) if isinstance(default, str) else default, field.description or ""]
+        )
+    return rows
+
+
+def cmd_schema(args) -> int:
+    from mpsframe.config import config_model
+
+    print(json.dumps(config_model().model_json_schema(), indent=2))
+    return EXIT_OK
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from mpsframe import __version__
+
+    parser = argparse.ArgumentParser(
+        prog="mpsframe", description="MPS simulations with adaptive variable-size particles."
+    )
+    parser.add_argument("--version", action="version", version=f"mpsframe {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    def with_config(p):
+        p.add_argument("config", help="YAML configuration file")
+        p.add_argument(
+            "--set",
+            action="append",
+            default=[],
+            metavar="PATH=VALUE",
+            help="override one setting, e.g. --set method.pressure.tol=1e-6 (repeatable)",
+        )
+        return p
+
+    run = with_config(sub.add_parser("run", help="run a simulation"))
+    run.add_argument("-o", "--output", help="HDF5 output file (default: output.path)")
+    run.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+    run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run.set_defaults(func=cmd_run)
+    with_config(sub.add_parser("validate", help="check a configuration")).set_defaults(
+        func=cmd_validate
+    )
+    with_config(
+        sub.add_parser("show-config", help="print the resolved configuration")
+    ).set_defaults(func=cmd_show_config)
+    plugins = sub.add_parser("plugins", help="list installed components and their parameters")
+    plugins.add_argument("--json", action="store_true")
+    plugins.set_defaults(func=cmd_plugins)
+    sub.add_parser("schema", help="print the configuration's JSON schema").set_defaults(
+        func=cmd_schema
+    )
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    from mpsframe.config import ConfigError
+    from mpsframe.registry import RegistryError
+
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ConfigError as exc:
+        print(f"config error: {exc}", file=sys.stderr)
+    except (InputError, RegistryError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+    except FileNotFoundError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+    return EXIT_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,255 @@
+"""The interfaces every replaceable numerical piece implements.
+
+A component is a class with a ``name`` (its ``type:`` in YAML), a pydantic ``Params`` model and a
+constructor taking those params and a :class:`BuildContext`.  Its slot (``kernel``,
+``gradient``, ...) comes from the interface it subclasses.  Pieces that run per particle pair
+expose small ``@njit`` scalar functions which the core's jitted loops receive as arguments; pieces
+that run once per step expose ordinary methods that work on whole arrays.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+if TYPE_CHECKING:
+    from mpsframe.neighbors import NeighbourList
+    from mpsframe.state import ParticleState
+
+
+class Params(BaseModel):
+    """Base of every component's parameter model: unknown keys are errors."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+@dataclass(frozen=True)
+class BuildContext:
+    """What a component may know when it is built: the scene's scales and the fluid."""
+
+    l0: float
+    rho: float
+    nu: float
+    gravity: tuple[float, float]
+    seed: int
+    dim: int = 2
+
+
+class Component(ABC):
+    """Base of all components; subclasses of an interface below fill ``name`` and ``Params``."""
+
+    slot: ClassVar[str] = ""
+    name: ClassVar[str] = ""
+    Params: ClassVar[type[Params]] = Params
+    summary: ClassVar[str] = ""
+
+    def __init__(self, params: Params, context: BuildContext) -> None:
+        self.params = params
+        self.context = context
+
+    def state_dict(self) -> dict[str, Any]:
+        """State that must survive a checkpoint (none by default)."""
+        return {}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Restore what :meth:`state_dict` returned."""
+
+
+class Kernel(Component):
+    """Weight function w(r) with a length ``h`` and a compact support.
+
+    ``weight(r, h)`` is an ``@njit`` function; ``includes_self`` says whether w(0) V_i belongs
+    to the number density of particle i (true for the cubic spline, false for singular kernels).
+    """
+
+    slot = "kernel"
+    includes_self: ClassVar[bool] = True
+
+    @property
+    @abstractmethod
+    def h(self) -> float:
+        """The kernel's length parameter passed to ``weight`` (m)."""
+
+    @property
+    @abstractmethod
+    def support(self) -> float:
+        """Radius beyond which w = 0 (m)."""
+
+    @property
+    @abstractmethod
+    def weight(self) -> Any:
+        """``@njit`` function ``(r, h) -> w`` (1/m^2 for a normalised kernel)."""
+
+
+class GradientModel(Component):
+    """Pair form of a gradient.
+
+    grad phi_i = C sum_j value(phi_i, phi_j, ref_i) geometry(r, w, V_j) r_ij, where
+    ``r_ij = r_j - r_i``.  ``value`` and ``geometry`` are ``@njit`` scalar functions.  ``ref_i``
+    is the minimum of phi over i's neighbourhood when ``needs_minimum`` is true (classic MPS),
+    else unused.  The constant C = d / M comes from the second moment
+    M = sum_j geometry(r, w, V) r^2 (on the initial lattice, or its continuous integral), which
+    makes the gradient of a linear field exact.  The divergence of a vector field uses the
+    difference form sum_j (u_j - u_i) . r_ij geom: zero for uniform motion.
+    """
+
+    slot = "gradient"
+    needs_minimum: ClassVar[bool] = False
+
+    @property
+    @abstractmethod
+    def value(self) -> Any:
+        """``@njit`` ``(phi_i, phi_j, ref_i) -> float``."""
+
+    @property
+    @abstractmethod
+    def geometry(self) -> Any:
+        """``@njit`` ``(r, w, V_j) -> float``, multiplied by the vector r_ij."""
+
+
+class LaplacianModel(Component):
+    """Pair form of a Laplacian: lap phi_i = C sum_j (phi_j - phi_i) weight(r, w, V_j).
+
+    C = 2 d / sum_j r^2 weight(r, w, V) so that the Laplacian of x^2 is exactly 2.
+    """
+
+    slot = "laplacian"
+
+    @property
+    @abstractmethod
+    def pair_weight(self) -> Any:
+        """``@njit`` ``(r, w, V_j) -> float``; must be symmetric in i, j for equal volumes."""
+
+
+@dataclass
+class SolveResult:
+    """Outcome of one linear solve."""
+
+    x: np.ndarray
+    iterations: int
+    residual: float
+    converged: bool
+
+
+class PressureSolver(Component):
+    """Solves the symmetric positive definite pressure system A x = b.
+
+    ``system`` carries the CSR arrays ``indptr``, ``indices``, ``data``, the right-hand side
+    ``rhs`` and the ``coordinates`` (size, 2) of the unknowns (for solvers that build a
+    geometric coarse space).
+    """
+
+    slot = "pressure"
+
+    @abstractmethod
+    def solve(self, system: Any, x0: np.ndarray, structure_changed: bool) -> SolveResult:
+        """Solve from the warm start ``x0``.
+
+        ``structure_changed`` is true when the unknowns differ from the previous call (a solver
+        that reuses a factorisation or hierarchy must rebuild it then).
+        """
+
+
+@dataclass
+class SurfaceFlags:
+    """Per-particle free-surface treatment for one step, filled by a SurfaceTreatment.
+
+    dirichlet: pressure fixed at P_free = 0 (no unknown; classic surface detection).
+    deficit: conceptual number density added in the Laplacian (NSD), >= 0.
+    mirror: the gradient adds the conceptual particles' mirrored first moment (NSD).
+    source_density: number density used in the PND source term.
+    """
+
+    dirichlet: np.ndarray
+    deficit: np.ndarray
+    mirror: np.ndarray
+    source_density: np.ndarray
+
+    @classmethod
+    def empty(cls, n: int) -> SurfaceFlags:
+        return cls(np.zeros(n, np.bool_), np.zeros(n), np.zeros(n, np.bool_), np.zeros(n))
+
+
+class SurfaceTreatment(Component):
+    """Decides, from the number density, how the free surface enters the PPE and gradient."""
+
+    slot = "surface"
+
+    @abstractmethod
+    def classify(
+        self, number_density: np.ndarray, n0: float, kind: np.ndarray, out: SurfaceFlags
+    ) -> None:
+        """Fill ``out`` for the first ``len(number_density)`` particles."""
+
+
+@dataclass
+class CollisionStats:
+    """What a non-penetration step did: pairs that collided and the wall impulse (N s / m)."""
+
+    n_collisions: int
+    wall_impulse: np.ndarray
+
+
+class Collision(Component):
+    """Non-penetration step applied to the predicted velocities and positions."""
+
+    slot = "collision"
+
+    @abstractmethod
+    def apply(
+        self, state: ParticleState, neighbours: NeighbourList, dt: float, rho: float
+    ) -> CollisionStats:
+        """Modify ``state.velocity`` / ``state.position`` of fluid particles in place."""
+
+
+class RefinementCriterion(Component):
+    """Decides which particles split or coalesce; called once per five-step cycle.
+
+    The default ``none`` keeps a single resolution.  The split/coalesce engine belongs to the
+    core; a criterion only says which region (volume interval) each particle belongs to.
+    """
+
+    slot = "refinement"
+
+    @property
+    def active(self) -> bool:
+        """False when no particle can ever change size (the loop then skips the cycle)."""
+        return True
+
+    @abstractmethod
+    def target_intervals(self, state: ParticleState, time: float) -> np.ndarray:
+        """Per active particle, the allowed volume interval (n, 2): [V_min, V_max] in m^2."""
+
+
+class MovingBody(Component):
+    """A rigid body made of wall and dummy particles whose motion is prescribed."""
+
+    slot = "body"
+
+    @abstractmethod
+    def velocity(self, time: float) -> np.ndarray:
+        """Translational velocity (2,) at ``time``."""
+
+    @abstractmethod
+    def displacement(self, t0: float, t1: float) -> np.ndarray:
+        """Rigid displacement (2,) between two times."""
+
+
+#: Every slot the core knows, in the order ``mpsframe plugins`` lists them.
+INTERFACES: dict[str, type[Component]] = {
+    cls.slot: cls
+    for cls in (
+        Kernel,
+        GradientModel,
+        LaplacianModel,
+        PressureSolver,
+        SurfaceTreatment,
+        Collision,
+        RefinementCriterion,
+        MovingBody,
+    )
+}

@@ -1,0 +1,95 @@
+"""A run's numerical method: the components chosen in ``method`` plus the constants they share."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from mpsframe.interfaces import (
+    BuildContext,
+    Collision,
+    Component,
+    GradientModel,
+    Kernel,
+    LaplacianModel,
+    PressureSolver,
+    RefinementCriterion,
+    SurfaceTreatment,
+)
+from mpsframe.normalisation import OperatorConstants, operator_constants
+from mpsframe.registry import Registry, get_registry
+
+
+@dataclass
+class Method:
+    """Every component of the ``method`` section, built, with the operator constants."""
+
+    kernel: Kernel
+    gradient: GradientModel
+    laplacian: LaplacianModel
+    pressure: PressureSolver
+    surface: SurfaceTreatment
+    collision: Collision
+    refinement: RefinementCriterion
+    constants: OperatorConstants
+    gamma: float
+    source_density: str
+    clamp_negative_pressure: bool
+    skin: float
+
+    def components(self) -> dict[str, Component]:
+        return {
+            "kernel": self.kernel,
+            "gradient": self.gradient,
+            "laplacian": self.laplacian,
+            "pressure": self.pressure,
+            "surface": self.surface,
+            "collision": self.collision,
+            "refinement": self.refinement,
+        }
+
+
+def build_component(registry: Registry, slot: str, section, context: BuildContext) -> Component:
+    """Instantiate the component a config slot names, with its validated params."""
+    cls = registry.get(slot, section.type)
+    params = cls.Params.model_validate(section.model_dump(exclude={"type"}))
+    return cls(params, context)
+
+
+def build_context(config) -> BuildContext:
+    return BuildContext(
+        l0=config.scene.l0,
+        rho=config.fluid.rho,
+        nu=config.fluid.nu,
+        gravity=(0.0, -config.fluid.g),
+        seed=config.seed,
+    )
+
+
+def build_method(config, registry: Registry | None = None) -> Method:
+    """Build the components of ``config.method`` and compute n0, C_grad, C_lap."""
+    registry = registry or get_registry()
+    ctx = build_context(config)
+    m = config.method
+    parts = {
+        slot: build_component(registry, slot, getattr(m, slot), ctx)
+        for slot in (
+            "kernel",
+            "gradient",
+            "laplacian",
+            "pressure",
+            "surface",
+            "collision",
+            "refinement",
+        )
+    }
+    constants = operator_constants(
+        parts["kernel"], parts["gradient"], parts["laplacian"], ctx.l0, m.normalisation, ctx.dim
+    )
+    return Method(
+        **parts,
+        constants=constants,
+        gamma=m.ppe.gamma,
+        source_density=m.ppe.source_density,
+        clamp_negative_pressure=m.ppe.negative_pressure == "clamp",
+        skin=m.neighbours.skin * ctx.l0,
+    )

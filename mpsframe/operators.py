@@ -1,0 +1,305 @@
+"""The particle-interaction loops: number density, viscosity, pressure gradient, diagnostics.
+
+Every loop runs over the rows of one CSR neighbour list, skips pairs beyond the kernel support
+and receives the plugins' ``@njit`` scalar functions as arguments: ``kernel(r, h)``, the gradient
+model's ``value(phi_i, phi_j, ref)`` and ``geometry(r, w, V_j)``, the Laplacian's
+``pair_weight(r, w, V_j)``.  Each particle writes only its own slot, so the loops are
+``prange``-parallel.  ``r_ij = r_j - r_i`` throughout.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from mpsframe.state import Kind
+
+FLUID = np.int8(Kind.FLUID)
+WALL = np.int8(Kind.WALL)
+DUMMY = np.int8(Kind.DUMMY)
+#: Pairs closer than this (squared, m^2) have no direction and are skipped in vector sums.
+_COINCIDENT2 = 1e-30
+
+
+@njit(cache=True, parallel=True)
+def number_density(pos, vol, kind, n, indptr, indices, kernel, h, support, self_weight, out):
+    """n_i = sum_j w_ij V_j (+ w(0) V_i when the kernel includes the self term), non-dummies."""
+    s2 = support * support
+    for i in prange(n):
+        if kind[i] == DUMMY:
+            out[i] = 0.0
+            continue
+        acc = self_weight * vol[i]
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 < s2:
+                acc += kernel(np.sqrt(r2), h) * vol[j]
+        out[i] = acc
+
+
+@njit(cache=True, parallel=True)
+def viscous_acceleration(
+    pos,
+    vel,
+    vol,
+    kind,
+    n,
+    indptr,
+    indices,
+    kernel,
+    h,
+    support,
+    pair_weight,
+    c_lap,
+    nu,
+    out,
+    out_solid,
+):
+    """nu lap(u)_i for fluid particles; ``out_solid`` holds the part due to solid neighbours."""
+    s2 = support * support
+    for i in prange(n):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out_solid[i, 0] = 0.0
+        out_solid[i, 1] = 0.0
+        if kind[i] != FLUID:
+            continue
+        ax = 0.0
+        ay = 0.0
+        sx = 0.0
+        sy = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 >= s2:
+                continue
+            r = np.sqrt(r2)
+            a = pair_weight(r, kernel(r, h), vol[j])
+            cx = (vel[j, 0] - vel[i, 0]) * a
+            cy = (vel[j, 1] - vel[i, 1]) * a
+            ax += cx
+            ay += cy
+            if kind[j] != FLUID:
+                sx += cx
+                sy += cy
+        f = c_lap * nu
+        out[i, 0] = f * ax
+        out[i, 1] = f * ay
+        out_solid[i, 0] = f * sx
+        out_solid[i, 1] = f * sy
+
+
+@njit(cache=True, parallel=True)
+def pressure_gradient(
+    pos,
+    p,
+    vol,
+    kind,
+    n,
+    indptr,
+    indices,
+    kernel,
+    h,
+    support,
+    value,
+    geometry,
+    needs_minimum,
+    c_grad,
+    mirror,
+    p_free,
+    out,
+    out_solid,
+    out_surface,
+):
+    """grad P_i for fluid particles by the gradient model's pair form.
+
+    ``out_solid`` is the part from wall and dummy neighbours, ``out_surface`` the conceptual
+    (mirror) term of particles flagged in ``mirror``; fluid-fluid pair parts cancel in
+    sum_i V_i grad_i when the model is antisymmetric (eq. 9).
+    """
+    s2 = support * support
+    for i in prange(n):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out_solid[i, 0] = 0.0
+        out_solid[i, 1] = 0.0
+        out_surface[i, 0] = 0.0
+        out_surface[i, 1] = 0.0
+        if kind[i] != FLUID:
+            continue
+        ref = p[i]
+        if needs_minimum:
+            for k in range(indptr[i], indptr[i + 1]):
+                j = indices[k]
+                dx = pos[j, 0] - pos[i, 0]
+                dy = pos[j, 1] - pos[i, 1]
+                if dx * dx + dy * dy < s2 and p[j] < ref:
+                    ref = p[j]
+        gx = 0.0
+        gy = 0.0
+        sx = 0.0
+        sy = 0.0
+        mx = 0.0
+        my = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 >= s2 or r2 < _COINCIDENT2:
+                continue
+            r = np.sqrt(r2)
+            g = geometry(r, kernel(r, h), vol[j])
+            v = value(p[i], p[j], ref)
+            gx += v * g * dx
+            gy += v * g * dy
+            if kind[j] != FLUID:
+                sx += v * g * dx
+                sy += v * g * dy
+            mx += g * dx
+            my += g * dy
+        if mirror[i]:
+            v = value(p[i], p_free, ref)
+            out_surface[i, 0] = -c_grad * v * mx
+            out_surface[i, 1] = -c_grad * v * my
+        out_solid[i, 0] = c_grad * sx
+        out_solid[i, 1] = c_grad * sy
+        out[i, 0] = c_grad * gx + out_surface[i, 0]
+        out[i, 1] = c_grad * gy + out_surface[i, 1]
+
+
+@njit(cache=True, parallel=True)
+def gradient_of_scalar(
+    pos,
+    phi,
+    vol,
+    kind,
+    n,
+    indptr,
+    indices,
+    kernel,
+    h,
+    support,
+    value,
+    geometry,
+    needs_minimum,
+    c_grad,
+    out,
+):
+    """grad phi_i for every non-dummy particle (no surface term): for operator tests."""
+    s2 = support * support
+    for i in prange(n):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        if kind[i] == DUMMY:
+            continue
+        ref = phi[i]
+        if needs_minimum:
+            for k in range(indptr[i], indptr[i + 1]):
+                j = indices[k]
+                dx = pos[j, 0] - pos[i, 0]
+                dy = pos[j, 1] - pos[i, 1]
+                if dx * dx + dy * dy < s2 and phi[j] < ref:
+                    ref = phi[j]
+        gx = 0.0
+        gy = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 >= s2 or r2 < _COINCIDENT2:
+                continue
+            r = np.sqrt(r2)
+            g = geometry(r, kernel(r, h), vol[j])
+            v = value(phi[i], phi[j], ref)
+            gx += v * g * dx
+            gy += v * g * dy
+        out[i, 0] = c_grad * gx
+        out[i, 1] = c_grad * gy
+
+
+@njit(cache=True, parallel=True)
+def laplacian_of_scalar(
+    pos, phi, vol, kind, n, indptr, indices, kernel, h, support, pair_weight, c_lap, out
+):
+    """lap phi_i for every non-dummy particle: for operator tests."""
+    s2 = support * support
+    for i in prange(n):
+        out[i] = 0.0
+        if kind[i] == DUMMY:
+            continue
+        acc = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 < s2:
+                r = np.sqrt(r2)
+                acc += (phi[j] - phi[i]) * pair_weight(r, kernel(r, h), vol[j])
+        out[i] = c_lap * acc
+
+
+@njit(cache=True, parallel=True)
+def extrapolate_dummy_pressure(pos, p, kind, anchor, n, rho, ax, ay):
+    """P_d = P_w + rho a . (r_d - r_w) from the anchor wall particle when P_w > 0, else 0.
+
+    ``(ax, ay)`` is the effective body force per unit mass (gravity minus the solid's
+    acceleration); the result is clipped at zero.
+    """
+    for i in prange(n):
+        if kind[i] != DUMMY:
+            continue
+        w = anchor[i]
+        if w < 0 or p[w] <= 0.0:
+            p[i] = 0.0
+            continue
+        val = p[w] + rho * (ax * (pos[i, 0] - pos[w, 0]) + ay * (pos[i, 1] - pos[w, 1]))
+        p[i] = val if val > 0.0 else 0.0
+
+
+@njit(cache=True, parallel=True)
+def close_fluid_neighbours(pos, kind, n, indptr, indices, radius, out):
+    """Number of fluid neighbours within ``radius`` of each fluid particle (front detection)."""
+    r2max = radius * radius
+    for i in prange(n):
+        out[i] = 0
+        if kind[i] != FLUID:
+            continue
+        m = 0
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            if kind[j] != FLUID:
+                continue
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            if dx * dx + dy * dy < r2max:
+                m += 1
+        out[i] = m
+
+
+@njit(cache=True, parallel=True)
+def nearest_fluid_distance(pos, kind, n, indptr, indices):
+    """Smallest distance between two fluid particles in the list (inf if none)."""
+    best = np.full(n, np.inf)
+    for i in prange(n):
+        if kind[i] != FLUID:
+            continue
+        b = np.inf
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            if kind[j] != FLUID:
+                continue
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            d = dx * dx + dy * dy
+            if d < b:
+                b = d
+        best[i] = b
+    return np.sqrt(best.min()) if n > 0 else np.inf

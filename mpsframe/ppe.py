@@ -1,0 +1,199 @@
+"""Assembly of the pressure Poisson equation (paper eq. 13) directly in CSR.
+
+Eq. 13:  lap P_i = (1 - gamma) rho/dt div(u*)_i + gamma rho/dt^2 (n0 - n_i)/n0,
+with the Laplacian of the LaplacianModel (eq. 11) and conceptual particles of number density
+``deficit_i`` at P_free = 0 (NSD).  Each row is multiplied by -V_i, which makes the matrix
+symmetric positive definite for any mix of volumes (entries -c w_ij V_i V_j), so CG and AMG
+apply.  Unknowns are the fluid and wall particles that are not Dirichlet; dummies only enter
+the divergence.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+from mpsframe.operators import DUMMY
+
+
+@dataclass
+class PPESystem:
+    """One step's PPE: CSR arrays, right-hand side and the particle <-> unknown maps."""
+
+    indptr: np.ndarray
+    indices: np.ndarray
+    data: np.ndarray
+    rhs: np.ndarray
+    unknown_of: np.ndarray  #: particle -> unknown index or -1
+    particle_of: np.ndarray  #: unknown -> particle index
+    coordinates: np.ndarray  #: (size, 2) positions of the unknowns
+
+    @property
+    def size(self) -> int:
+        return self.rhs.shape[0]
+
+    def to_scipy(self):
+        """The matrix as ``scipy.sparse.csr_matrix`` (no copy)."""
+        from scipy.sparse import csr_matrix
+
+        return csr_matrix((self.data, self.indices, self.indptr), shape=(self.size, self.size))
+
+
+@njit(cache=True, parallel=True)
+def _row_lengths(pos, kind, n, unknown_of, indptr, indices, support, counts):
+    s2 = support * support
+    for i in prange(n):
+        k = unknown_of[i]
+        if k < 0:
+            continue
+        m = 1
+        for q in range(indptr[i], indptr[i + 1]):
+            j = indices[q]
+            if unknown_of[j] < 0:
+                continue
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            if dx * dx + dy * dy < s2:
+                m += 1
+        counts[k] = m
+
+
+@njit(cache=True, parallel=True)
+def _fill_rows(
+    pos,
+    vel,
+    vol,
+    kind,
+    n,
+    unknown_of,
+    indptr,
+    indices,
+    kernel,
+    h,
+    support,
+    lap_weight,
+    c_lap,
+    grad_geometry,
+    c_grad,
+    deficit,
+    source_density,
+    n0,
+    gamma,
+    rho,
+    dt,
+    row_ptr,
+    cols,
+    data,
+    rhs,
+    divergence,
+):
+    s2 = support * support
+    for i in prange(n):
+        k = unknown_of[i]
+        if k < 0:
+            continue
+        p = row_ptr[k] + 1
+        diag = 0.0
+        div = 0.0
+        for q in range(indptr[i], indptr[i + 1]):
+            j = indices[q]
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 >= s2:
+                continue
+            r = np.sqrt(r2)
+            w = kernel(r, h)
+            div += ((vel[j, 0] - vel[i, 0]) * dx + (vel[j, 1] - vel[i, 1]) * dy) * grad_geometry(
+                r, w, vol[j]
+            )
+            if kind[j] == DUMMY:
+                continue
+            a = lap_weight(r, w, vol[j])
+            diag += a
+            kj = unknown_of[j]
+            if kj >= 0:
+                cols[p] = kj
+                data[p] = -c_lap * a * vol[i]
+                p += 1
+        diag += deficit[i]
+        cols[row_ptr[k]] = k
+        data[row_ptr[k]] = c_lap * vol[i] * diag
+        div *= c_grad
+        divergence[i] = div
+        source = (1.0 - gamma) * rho / dt * div + gamma * rho / (dt * dt) * (
+            n0 - source_density[i]
+        ) / n0
+        rhs[k] = -vol[i] * source
+
+
+def assemble_ppe(
+    state,
+    neighbours,
+    kernel,
+    laplacian,
+    c_lap: float,
+    gradient,
+    c_grad: float,
+    flags,
+    n0: float,
+    gamma: float,
+    rho: float,
+    dt: float,
+    divergence_out: np.ndarray,
+) -> PPESystem:
+    """Build the symmetric PPE of the current (predicted) state."""
+    n = state.n
+    kind = state.kind[:n]
+    solved = (kind != DUMMY) & ~flags.dirichlet[:n]
+    unknown_of = np.full(n, -1, np.int64)
+    particle_of = np.flatnonzero(solved)
+    unknown_of[particle_of] = np.arange(particle_of.size)
+    counts = np.zeros(particle_of.size, np.int64)
+    _row_lengths(
+        state.position,
+        state.kind,
+        n,
+        unknown_of,
+        neighbours.indptr,
+        neighbours.indices,
+        kernel.support,
+        counts,
+    )
+    row_ptr = np.zeros(particle_of.size + 1, np.int32)
+    np.cumsum(counts, out=row_ptr[1:])
+    cols = np.empty(row_ptr[-1], np.int32)
+    data = np.empty(row_ptr[-1])
+    rhs = np.empty(particle_of.size)
+    _fill_rows(
+        state.position,
+        state.velocity,
+        state.volume,
+        state.kind,
+        n,
+        unknown_of,
+        neighbours.indptr,
+        neighbours.indices,
+        kernel.weight,
+        kernel.h,
+        kernel.support,
+        laplacian.pair_weight,
+        c_lap,
+        gradient.geometry,
+        c_grad,
+        flags.deficit,
+        flags.source_density,
+        n0,
+        gamma,
+        rho,
+        dt,
+        row_ptr,
+        cols,
+        data,
+        rhs,
+        divergence_out,
+    )
+    coordinates = state.position[particle_of]
+    return PPESystem(row_ptr, cols, data, rhs, unknown_of, particle_of, coordinates)

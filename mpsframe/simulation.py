@@ -1,0 +1,489 @@
+"""The time loop: one MPS fractional step per iteration (paper Fig. 4a), callbacks and output.
+
+dt from the Courant and viscous limits
+split/coalesce cycle (refinement; none by default)
+neighbour list (reused while its skin covers the motion)
+explicit step: viscosity + gravity -> u*, r*
+collision (non-penetration) on u*, r*
+number density n* at r*; free-surface treatment
+PPE (eq. 13) at r*, solve, clamp negative pressure, dummy pressure
+pressure gradient (eq. 9) -> u^{n+1}, r^{n+1}
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from mpsframe.config import dump_config
+from mpsframe.diagnostics import DiagnosticsLog, dam_break_front, fluid_budget, nearest_pair
+from mpsframe.interfaces import SurfaceFlags
+from mpsframe.method import Method, build_method
+from mpsframe.neighbors import NeighbourList
+from mpsframe.operators import (
+    extrapolate_dummy_pressure,
+    number_density,
+    pressure_gradient,
+    viscous_acceleration,
+)
+from mpsframe.output.hdf5 import RunWriter
+from mpsframe.ppe import assemble_ppe
+from mpsframe.scene import build_scene
+from mpsframe.state import Kind
+from mpsframe.timestep import max_fluid_speed, stable_dt
+
+
+class Diverged(RuntimeError):
+    """The run became unphysical; the message names step, time and cause."""
+
+    def __init__(self, step: int, time: float, cause: str) -> None:
+        self.step, self.time, self.cause = step, time, cause
+        super().__init__(f"diverged at step {step}, t = {time:.6g} s: {cause}")
+
+
+@dataclass(frozen=True)
+class IterationInterval:
+    """Every ``n`` steps."""
+
+    n: int
+
+    def due(self, sim: Simulation) -> bool:
+        return sim.step_index % self.n == 0
+
+
+@dataclass
+class TimeInterval:
+    """Whenever simulated time has advanced by ``interval`` since the last call."""
+
+    interval: float
+    _next: float = 0.0
+
+    def due(self, sim: Simulation) -> bool:
+        if sim.time + 1e-12 >= self._next:
+            self._next = (math.floor(sim.time / self.interval + 1e-9) + 1) * self.interval
+            return True
+        return False
+
+
+@dataclass
+class RunResult:
+    status: str
+    message: str
+    steps: int
+    time: float
+    wall_time: float
+    path: Path | None
+
+
+class _Workspace:
+    """Per-particle scratch arrays, grown with the state."""
+
+    def __init__(self) -> None:
+        self.capacity = -1
+
+    def ensure(self, capacity: int) -> None:
+        if capacity <= self.capacity:
+            return
+        self.capacity = capacity
+        self.flags = SurfaceFlags.empty(capacity)
+        self.viscous = np.zeros((capacity, 2))
+        self.viscous_solid = np.zeros((capacity, 2))
+        self.grad = np.zeros((capacity, 2))
+        self.grad_solid = np.zeros((capacity, 2))
+        self.grad_surface = np.zeros((capacity, 2))
+        self.divergence = np.zeros(capacity)
+        self.u_star = np.zeros((capacity, 2))
+        self.n_previous = np.zeros(capacity)
+
+
+class Simulation:
+    """Runs one configured scene; the Python API behind ``mpsframe run``."""
+
+    def __init__(
+        self,
+        config,
+        output: str | Path | None = None,
+        overwrite: bool = False,
+        progress: bool = False,
+        registry=None,
+    ) -> None:
+        self.config = config
+        self.method: Method = build_method(config, registry)
+        self.scene = build_scene(config, self.method.kernel.support)
+        self.state = self.scene.state
+        self.neighbours = NeighbourList(self.method.kernel.support, self.method.skin)
+        self.time = 0.0
+        self.step_index = 0
+        self.dt = 0.0
+        self.work = _Workspace()
+        self.log = DiagnosticsLog()
+        self._callbacks: list[tuple[Callable[[Simulation], None], object]] = []
+        self.output_path = self._resolve_output(output)
+        self.overwrite = overwrite
+        self.progress = progress
+        self.last_solve = None
+        self._structure_changed = True
+
+    # --- public API ---------------------------------------------------------------------
+
+    def add_callback(self, fn: Callable[[Simulation], None], schedule=None) -> None:
+        """Call ``fn(sim)`` after every step on which ``schedule`` is due (default: every step)."""
+        self._callbacks.append((fn, schedule or IterationInterval(1)))
+
+    def run(self) -> RunResult:
+        """Advance to ``time.end``, writing frames and diagnostics; never raises on divergence."""
+        cfg = self.config
+        writer = RunWriter(self.output_path, self._file_attrs(), overwrite=self.overwrite)
+        frames = TimeInterval(cfg.output.frame_interval)
+        bar = self._progress_bar()
+        start = _time.perf_counter()
+        self._start = start
+        status, message = "completed", ""
+        try:
+            frames.due(self)
+            writer.write_frame(self.state, self.time, self.step_index, cfg.output.include_dummies)
+            while self.time < cfg.time.end - 1e-12:
+                t0 = _time.perf_counter()
+                self.step()
+                if self.step_index == 1:
+                    writer.file.attrs["first_step_time"] = _time.perf_counter() - t0
+                for fn, schedule in self._callbacks:
+                    if schedule.due(self):
+                        fn(self)
+                if frames.due(self):
+                    writer.append_diagnostics(self.log.take())
+                    writer.write_frame(
+                        self.state, self.time, self.step_index, cfg.output.include_dummies
+                    )
+                if bar is not None and self.step_index % 10 == 0:
+                    self._update_bar(bar)
+        except Diverged as exc:
+            status, message = "diverged", str(exc)
+        except KeyboardInterrupt:
+            status, message = "interrupted", f"interrupted at step {self.step_index}"
+            raise
+        finally:
+            wall = _time.perf_counter() - start
+            writer.append_diagnostics(self.log.take())
+            writer.set_status(status, message)
+            writer.file.attrs["steps"] = self.step_index
+            writer.file.attrs["end_time"] = self.time
+            writer.file.attrs["wall_time"] = wall
+            writer.close()
+            if bar is not None:
+                self._update_bar(bar)
+                bar.close()
+        return RunResult(status, message, self.step_index, self.time, wall, self.output_path)
+
+    def step(self) -> None:
+        """One fractional step, as in the paper's flowchart."""
+        s, m = self.state, self.method
+        rho = self.config.fluid.rho
+        self.work.ensure(s.capacity)
+        dt = self._time_step()
+        self._refine()
+        self.neighbours.update(s)
+        if m.source_density == "previous":
+            self._number_density(self.work.n_previous)
+        self._predict(dt)
+        collision = m.collision.apply(s, self.neighbours, dt, rho)
+        self.neighbours.update(s)
+        self._number_density(s.number_density)
+        self._classify_surface()
+        raw_min, n_negative = self._solve_pressure(dt)
+        self._correct(dt)
+        self.time += dt
+        self.step_index += 1
+        self.dt = dt
+        self._record(dt, collision, raw_min, n_negative)
+        self._check_stability()
+
+    # --- the steps of Fig. 4a -----------------------------------------------------------
+
+    def _time_step(self) -> float:
+        dt = stable_dt(self.state, self.config.time, self.config.fluid.nu)
+        if dt < self.config.time.dt_min:
+            raise Diverged(
+                self.step_index,
+                self.time,
+                f"time step {dt:.3g} s fell below dt_min = {self.config.time.dt_min:g} s "
+                f"(max |u| = {max_fluid_speed(self.state):.3g} m/s)",
+            )
+        return dt
+
+    def _refine(self) -> None:
+        """Split/coalesce cycle; the single-resolution default never runs it."""
+        if not self.method.refinement.active:
+            return
+        raise RuntimeError(
+            f"refinement {self.method.refinement.name!r} is active, but this version has no "
+            "split/coalesce engine yet"
+        )
+
+    def _number_density(self, out: np.ndarray) -> None:
+        s, k = self.state, self.method.kernel
+        self_w = k.weight(0.0, k.h) if k.includes_self else 0.0
+        nb = self.neighbours
+        number_density(
+            s.position,
+            s.volume,
+            s.kind,
+            s.n,
+            nb.indptr,
+            nb.indices,
+            k.weight,
+            k.h,
+            k.support,
+            self_w,
+            out,
+        )
+
+    def _predict(self, dt: float) -> None:
+        """u* = u + dt (nu lap u + g), r* = r + dt u* for fluid particles."""
+        s, m, w = self.state, self.method, self.work
+        k, nb = m.kernel, self.neighbours
+        viscous_acceleration(
+            s.position,
+            s.velocity,
+            s.volume,
+            s.kind,
+            s.n,
+            nb.indptr,
+            nb.indices,
+            k.weight,
+            k.h,
+            k.support,
+            m.laplacian.pair_weight,
+            m.constants.c_lap,
+            self.config.fluid.nu,
+            w.viscous,
+            w.viscous_solid,
+        )
+        fluid = s.kind[: s.n] == Kind.FLUID
+        g = np.array([0.0, -self.config.fluid.g])
+        s.velocity[: s.n][fluid] += dt * (w.viscous[: s.n][fluid] + g)
+        s.position[: s.n][fluid] += dt * s.velocity[: s.n][fluid]
+        w.u_star[: s.n] = s.velocity[: s.n]
+
+    def _classify_surface(self) -> None:
+        """Surface flags from n*; with ``source_density: previous`` the PND source uses n^n."""
+        s, m, w = self.state, self.method, self.work
+        n, n0 = s.n, m.constants.n0
+        m.surface.classify(s.number_density[:n], n0, s.kind[:n], w.flags)
+        if m.source_density == "previous":
+            w.flags.source_density[:n] = np.where(w.flags.mirror[:n], n0, w.n_previous[:n])
+
+    def _solve_pressure(self, dt: float) -> tuple[float, int]:
+        """Assemble and solve eq. 13; set fluid, wall and dummy pressures."""
+        s, m, w = self.state, self.method, self.work
+        c = m.constants
+        system = assemble_ppe(
+            s,
+            self.neighbours,
+            m.kernel,
+            m.laplacian,
+            c.c_lap,
+            m.gradient,
+            c.c_grad,
+            w.flags,
+            c.n0,
+            m.gamma,
+            self.config.fluid.rho,
+            dt,
+            w.divergence,
+        )
+        x0 = s.pressure[system.particle_of]
+        result = m.pressure.solve(system, x0, self._structure_changed)
+        self._structure_changed = False
+        self.last_solve = result
+        if not np.all(np.isfinite(result.x)):
+            raise Diverged(self.step_index, self.time, "pressure solve returned non-finite values")
+        p = s.pressure
+        p[: s.n] = 0.0
+        p[system.particle_of] = result.x
+        raw_min = float(result.x.min()) if result.x.size else 0.0
+        n_negative = int((result.x < 0).sum())
+        if m.clamp_negative_pressure:
+            np.maximum(p[: s.n], 0.0, out=p[: s.n])
+        extrapolate_dummy_pressure(
+            s.position,
+            p,
+            s.kind,
+            s.wall_anchor,
+            s.n,
+            self.config.fluid.rho,
+            0.0,
+            -self.config.fluid.g,
+        )
+        return raw_min, n_negative
+
+    def _correct(self, dt: float) -> None:
+        """u^{n+1} = u* - dt/rho grad P; r^{n+1} = r* + dt (u^{n+1} - u*)."""
+        s, m, w = self.state, self.method, self.work
+        k, nb = m.kernel, self.neighbours
+        pressure_gradient(
+            s.position,
+            s.pressure,
+            s.volume,
+            s.kind,
+            s.n,
+            nb.indptr,
+            nb.indices,
+            k.weight,
+            k.h,
+            k.support,
+            m.gradient.value,
+            m.gradient.geometry,
+            m.gradient.needs_minimum,
+            m.constants.c_grad,
+            w.flags.mirror,
+            0.0,
+            w.grad,
+            w.grad_solid,
+            w.grad_surface,
+        )
+        fluid = s.kind[: s.n] == Kind.FLUID
+        du = -dt / self.config.fluid.rho * w.grad[: s.n][fluid]
+        s.velocity[: s.n][fluid] += du
+        s.position[: s.n][fluid] += dt * du
+
+    # --- diagnostics and guards ---------------------------------------------------------
+
+    def _record(self, dt: float, collision, raw_min: float, n_negative: int) -> None:
+        s, w, cfg = self.state, self.work, self.config
+        n = s.n
+        rho = cfg.fluid.rho
+        fluid = s.kind[:n] == Kind.FLUID
+        vol = s.volume[:n][fluid]
+        volume, momentum, kinetic = fluid_budget(s, rho)
+        wall_impulse = (
+            dt
+            * (
+                -(vol[:, None] * w.grad_solid[:n][fluid]).sum(axis=0)
+                + rho * (vol[:, None] * w.viscous_solid[:n][fluid]).sum(axis=0)
+            )
+            + collision.wall_impulse
+        )
+        surface_impulse = -dt * (vol[:, None] * w.grad_surface[:n][fluid]).sum(axis=0)
+        solve = self.last_solve
+        row = dict(
+            time=self.time,
+            step=self.step_index,
+            dt=dt,
+            n_particles=n,
+            n_fluid=int(fluid.sum()),
+            wall_time=_time.perf_counter() - getattr(self, "_start", _time.perf_counter()),
+            fluid_volume=volume,
+            momentum=momentum,
+            kinetic_energy=kinetic,
+            ppe_iterations=solve.iterations,
+            ppe_residual=solve.residual,
+            wall_penetrations=self._penetrations(),
+            wall_impulse=wall_impulse,
+            surface_impulse=surface_impulse,
+            n_collisions=collision.n_collisions,
+            neighbour_builds=self.neighbours.builds,
+            max_velocity=max_fluid_speed(s),
+            max_pressure=float(s.pressure[:n][fluid].max()) if fluid.any() else 0.0,
+            min_pressure_solved=raw_min,
+            n_negative_pressure=n_negative,
+            nearest_fluid_pair=nearest_pair(s, self.neighbours),
+        )
+        if cfg.diagnostics.dam_break:
+            front, height = dam_break_front(
+                s,
+                self.neighbours,
+                cfg.scene.l0,
+                cfg.diagnostics.front_radius * cfg.scene.l0,
+                cfg.diagnostics.front_neighbours,
+            )
+            row["front_position"] = front
+            row["column_height"] = height
+        self.log.record(**row)
+        self._last_row = row
+
+    def _penetrations(self) -> int:
+        tank = self.scene.tank
+        if tank is None:
+            return 0
+        s = self.state
+        fluid = s.kind[: s.n] == Kind.FLUID
+        return int(tank.penetrated(s.position[: s.n][fluid]).sum())
+
+    def _check_stability(self) -> None:
+        s = self.state
+        n = s.n
+        where = (self.step_index, self.time)
+        if not (np.isfinite(s.position[:n]).all() and np.isfinite(s.velocity[:n]).all()):
+            raise Diverged(*where, "non-finite position or velocity")
+        if not np.isfinite(s.pressure[:n]).all():
+            raise Diverged(*where, "non-finite pressure")
+        speed = max_fluid_speed(s)
+        limit = self.config.stability.max_velocity
+        if speed > limit:
+            raise Diverged(
+                *where, f"max |u| = {speed:.3g} m/s exceeds stability.max_velocity = {limit:g}"
+            )
+        (x0, x1), (y0, y1) = self.scene.domain
+        pos = s.position[:n][s.kind[:n] == Kind.FLUID]
+        outside = (pos[:, 0] < x0) | (pos[:, 0] > x1) | (pos[:, 1] < y0) | (pos[:, 1] > y1)
+        if outside.any():
+            p = pos[np.flatnonzero(outside)[0]]
+            raise Diverged(
+                *where,
+                f"{int(outside.sum())} fluid particle(s) left the domain (one at x = "
+                f"{p[0]:.4g}, y = {p[1]:.4g} m)",
+            )
+
+    # --- plumbing -----------------------------------------------------------------------
+
+    def _resolve_output(self, output: str | Path | None) -> Path:
+        if output is not None:
+            return Path(output)
+        if self.config.output.path:
+            return Path(self.config.output.path)
+        return Path("runs") / f"{self.config.name or 'run'}.h5"
+
+    def _file_attrs(self) -> dict:
+        c = self.method.constants
+        lam1, lam2 = c.lambdas()
+        return {
+            "config": dump_config(self.config),
+            "name": self.config.name or "",
+            "seed": self.config.seed,
+            "l0": self.config.scene.l0,
+            "n0": c.n0,
+            "c_grad": c.c_grad,
+            "c_lap": c.c_lap,
+            "lambda_1": lam1,
+            "lambda_2": lam2,
+            "normalisation": c.rule,
+            "fluid_area": self.scene.fluid_area,
+            "n_particles_initial": self.state.n,
+        }
+
+    def _progress_bar(self):
+        if not self.progress:
+            return None
+        from tqdm import tqdm
+
+        return tqdm(
+            total=self.config.time.end,
+            unit="s",
+            bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s [{elapsed}<{remaining}{postfix}]",
+        )
+
+    def _update_bar(self, bar) -> None:
+        row = getattr(self, "_last_row", None)
+        bar.n = min(self.time, self.config.time.end)
+        if row:
+            bar.set_postfix_str(
+                f"dt={row['dt']:.2e} N={row['n_particles']} PPE={row['ppe_iterations']}",
+                refresh=False,
+            )
+        bar.refresh()

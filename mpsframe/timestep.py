@@ -1,0 +1,30 @@
+"""Adaptive time step: Courant number on the smallest particle, viscous limit, bounds."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from mpsframe.state import Kind
+
+
+def max_fluid_speed(state) -> float:
+    n = state.n
+    fluid = state.kind[:n] == Kind.FLUID
+    if not fluid.any():
+        return 0.0
+    v = state.velocity[:n][fluid]
+    return float(np.sqrt((v * v).sum(axis=1).max()))
+
+
+def stable_dt(state, time_cfg, nu: float) -> float:
+    """min(dt_max, cfl l_min / max|u|, viscous_number l_min^2 / nu) over fluid particles."""
+    n = state.n
+    fluid = state.kind[:n] == Kind.FLUID
+    l_min = float(state.diameter[:n][fluid].min()) if fluid.any() else float("inf")
+    dt = time_cfg.dt_max
+    speed = max_fluid_speed(state)
+    if speed > 0:
+        dt = min(dt, time_cfg.cfl * l_min / speed)
+    if nu > 0:
+        dt = min(dt, time_cfg.viscous_number * l_min * l_min / nu)
+    return dt

@@ -1,0 +1,253 @@
+"""Pressure solvers for the symmetric positive definite PPE.
+
+``cg``: Jacobi-preconditioned conjugate gradients in numba (parallel SpMV and dot products fused
+per iteration; the same algorithm as scipy's ``cg`` with ``M = diag(A)^-1``, without the Python
+overhead per iteration).  ``bicgstab`` and ``direct`` use scipy, ``amg`` uses pyamg's smoothed
+aggregation as a CG preconditioner whose hierarchy is reused over several steps.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+from pydantic import Field
+
+from mpsframe import hookimpl
+from mpsframe.interfaces import Params, PressureSolver, SolveResult
+
+
+class IterativeParams(Params):
+    tol: float = Field(1e-8, gt=0, lt=1, description="relative residual ||b - Ax|| / ||b||")
+    maxiter: int = Field(5000, gt=0, description="iteration limit per solve")
+    warm_start: bool = Field(True, description="start from the previous step's pressure")
+
+
+@njit(cache=True, parallel=True)
+def _diagonal(indptr, indices, data, out):
+    for i in prange(out.shape[0]):
+        d = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            if indices[k] == i:
+                d += data[k]
+        out[i] = d
+
+
+@njit(cache=True, parallel=True)
+def _residual(indptr, indices, data, x, b, r):
+    rr = 0.0
+    for i in prange(b.shape[0]):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * x[indices[k]]
+        r[i] = b[i] - s
+        rr += r[i] * r[i]
+    return rr
+
+
+@njit(cache=True, parallel=True)
+def _matvec_dot(indptr, indices, data, p, q):
+    pq = 0.0
+    for i in prange(p.shape[0]):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * p[indices[k]]
+        q[i] = s
+        pq += p[i] * s
+    return pq
+
+
+@njit(cache=True, parallel=True)
+def _update(alpha, p, q, x, r, z, dinv):
+    rz = 0.0
+    rr = 0.0
+    for i in prange(x.shape[0]):
+        x[i] += alpha * p[i]
+        r[i] -= alpha * q[i]
+        z[i] = r[i] * dinv[i]
+        rz += r[i] * z[i]
+        rr += r[i] * r[i]
+    return rz, rr
+
+
+@njit(cache=True, parallel=True)
+def _new_direction(beta, p, z):
+    for i in prange(p.shape[0]):
+        p[i] = z[i] + beta * p[i]
+
+
+@njit(cache=True)
+def jacobi_pcg(indptr, indices, data, b, x, tol, maxiter):
+    """Solve A x = b in place (A SPD in CSR) by Jacobi-preconditioned CG.
+
+    Returns (iterations, relative residual ||b - Ax|| / ||b||) of the recursive residual.
+    """
+    n = b.shape[0]
+    bnorm = np.sqrt(np.dot(b, b))
+    if bnorm == 0.0:
+        x[:] = 0.0
+        return 0, 0.0
+    dinv = np.empty(n)
+    _diagonal(indptr, indices, data, dinv)
+    for i in range(n):
+        dinv[i] = 1.0 / dinv[i] if dinv[i] != 0.0 else 1.0
+    r = np.empty(n)
+    rr = _residual(indptr, indices, data, x, b, r)
+    if np.sqrt(rr) <= tol * bnorm:
+        return 0, np.sqrt(rr) / bnorm
+    z = r * dinv
+    p = z.copy()
+    q = np.empty(n)
+    rz = np.dot(r, z)
+    it = 0
+    while it < maxiter:
+        pq = _matvec_dot(indptr, indices, data, p, q)
+        if pq <= 0.0:
+            break
+        alpha = rz / pq
+        rz_new, rr = _update(alpha, p, q, x, r, z, dinv)
+        it += 1
+        if np.sqrt(rr) <= tol * bnorm:
+            break
+        _new_direction(rz_new / rz, p, z)
+        rz = rz_new
+    return it, np.sqrt(rr) / bnorm
+
+
+def _start(x0: np.ndarray, n: int, warm: bool) -> np.ndarray:
+    return np.array(x0, dtype=float) if warm and x0.shape[0] == n else np.zeros(n)
+
+
+def _relative_residual(a, x, b) -> float:
+    bn = float(np.linalg.norm(b))
+    return float(np.linalg.norm(b - a @ x)) / bn if bn > 0 else 0.0
+
+
+class ConjugateGradient(PressureSolver):
+    """Jacobi-preconditioned CG (numba); the default."""
+
+    name = "cg"
+    summary = "conjugate gradients + Jacobi (numba, parallel), warm start"
+    Params = IterativeParams
+
+    def solve(self, system, x0, structure_changed):
+        indptr, indices, data, b = system.indptr, system.indices, system.data, system.rhs
+        x = _start(x0, b.shape[0], self.params.warm_start)
+        it, res = jacobi_pcg(indptr, indices, data, b, x, self.params.tol, self.params.maxiter)
+        return SolveResult(x, int(it), float(res), res <= self.params.tol)
+
+
+def _csr(indptr, indices, data, n):
+    from scipy.sparse import csr_matrix
+
+    return csr_matrix((data, indices, indptr), shape=(n, n))
+
+
+class _Counter:
+    def __init__(self) -> None:
+        self.n = 0
+
+    def __call__(self, *_args) -> None:
+        self.n += 1
+
+
+class BiCGStab(PressureSolver):
+    """scipy's BiCGSTAB with a Jacobi preconditioner."""
+
+    name = "bicgstab"
+    summary = "scipy BiCGSTAB + Jacobi, warm start"
+    Params = IterativeParams
+
+    def solve(self, system, x0, structure_changed):
+        indptr, indices, data, b = system.indptr, system.indices, system.data, system.rhs
+        from scipy.sparse import diags
+        from scipy.sparse.linalg import bicgstab
+
+        n = b.shape[0]
+        a = _csr(indptr, indices, data, n)
+        counter = _Counter()
+        x, _info = bicgstab(
+            a,
+            b,
+            x0=_start(x0, n, self.params.warm_start),
+            rtol=self.params.tol,
+            atol=0.0,
+            maxiter=self.params.maxiter,
+            M=diags(1.0 / a.diagonal()),
+            callback=counter,
+        )
+        res = _relative_residual(a, x, b)
+        return SolveResult(x, counter.n, res, res <= 10 * self.params.tol)
+
+
+class AMGParams(IterativeParams):
+    reuse_steps: int = Field(
+        10, ge=1, description="steps a hierarchy is reused as preconditioner before a rebuild"
+    )
+
+
+class AlgebraicMultigrid(PressureSolver):
+    """pyamg smoothed aggregation as a preconditioner of CG, hierarchy reused across steps."""
+
+    name = "amg"
+    summary = "CG preconditioned by pyamg smoothed aggregation (hierarchy reused)"
+    Params = AMGParams
+
+    def __init__(self, params, context) -> None:
+        super().__init__(params, context)
+        self._hierarchy = None
+        self._age = 0
+        self.setups = 0
+
+    def solve(self, system, x0, structure_changed):
+        indptr, indices, data, b = system.indptr, system.indices, system.data, system.rhs
+        import pyamg
+        from scipy.sparse.linalg import cg
+
+        n = b.shape[0]
+        a = _csr(indptr, indices, data, n)
+        stale = self._hierarchy is None or structure_changed or self._age >= self.params.reuse_steps
+        if stale or self._hierarchy.levels[0].A.shape[0] != n:
+            self._hierarchy = pyamg.smoothed_aggregation_solver(a, symmetry="symmetric")
+            self._age = 0
+            self.setups += 1
+        self._age += 1
+        counter = _Counter()
+        x, _info = cg(
+            a,
+            b,
+            x0=_start(x0, n, self.params.warm_start),
+            rtol=self.params.tol,
+            atol=0.0,
+            maxiter=self.params.maxiter,
+            M=self._hierarchy.aspreconditioner(cycle="V"),
+            callback=counter,
+        )
+        res = _relative_residual(a, x, b)
+        return SolveResult(x, counter.n, res, res <= 10 * self.params.tol)
+
+
+class DirectParams(Params):
+    pass
+
+
+class Direct(PressureSolver):
+    """Sparse LU (scipy's spsolve): exact up to round-off; a reference, not fast."""
+
+    name = "direct"
+    summary = "scipy sparse direct solve (SuperLU)"
+    Params = DirectParams
+
+    def solve(self, system, x0, structure_changed):
+        indptr, indices, data, b = system.indptr, system.indices, system.data, system.rhs
+        from scipy.sparse.linalg import spsolve
+
+        n = b.shape[0]
+        a = _csr(indptr, indices, data, n)
+        x = spsolve(a.tocsc(), b)
+        res = _relative_residual(a, x, b)
+        return SolveResult(np.asarray(x), 1, res, bool(np.isfinite(res)))
+
+
+@hookimpl
+def mpsframe_register_components():
+    return [ConjugateGradient, BiCGStab, AlgebraicMultigrid, Direct]

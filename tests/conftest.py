@@ -1,0 +1,64 @@
+"""Shared fixtures: the registry, lattice clouds and small configs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mpsframe.interfaces import BuildContext
+from mpsframe.method import build_component
+from mpsframe.neighbors import NeighbourList
+from mpsframe.registry import get_registry
+from mpsframe.state import Kind, ParticleState
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = ROOT / "configs"
+
+
+@pytest.fixture(scope="session")
+def registry():
+    return get_registry()
+
+
+def make_component(slot: str, name: str, l0: float = 1.0, **params):
+    """Build one registered component with the given params."""
+    reg = get_registry()
+    cls = reg.get(slot, name)
+    ctx = BuildContext(l0=l0, rho=1000.0, nu=1e-6, gravity=(0.0, -9.8), seed=0)
+    section = cls.Params.model_validate(params)
+    return cls(section, ctx)
+
+
+def cloud_state(points: np.ndarray, diameter: float | np.ndarray) -> ParticleState:
+    """A state of fluid particles at ``points``."""
+    state = ParticleState.allocate(len(points))
+    state.add(points, Kind.FLUID, diameter)
+    return state
+
+
+def square_lattice(n: int, l0: float = 1.0) -> np.ndarray:
+    g = (np.arange(n) - (n - 1) / 2) * l0
+    xx, yy = np.meshgrid(g, g, indexing="ij")
+    return np.column_stack([xx.ravel(), yy.ravel()])
+
+
+def hex_lattice(n: int, l0: float = 1.0) -> np.ndarray:
+    """Hexagonal lattice with the same area per particle (l0^2) as the square one."""
+    a = l0 * np.sqrt(2 / np.sqrt(3))
+    pts = []
+    for j in range(n):
+        for i in range(n):
+            pts.append(((i + 0.5 * (j % 2)) * a, j * a * np.sqrt(3) / 2))
+    pts = np.array(pts)
+    return pts - pts.mean(axis=0)
+
+
+def neighbours_of(state: ParticleState, support: float) -> NeighbourList:
+    nb = NeighbourList(support, 0.0)
+    nb.update(state)
+    return nb
+
+
+__all__ = ["build_component", "make_component", "cloud_state", "square_lattice", "hex_lattice"]
