@@ -6,7 +6,6 @@ from collections import defaultdict
 
 import numpy as np
 
-from mpsframe.operators import close_fluid_neighbours, nearest_fluid_distance
 from mpsframe.state import Kind
 
 
@@ -27,30 +26,14 @@ class DiagnosticsLog:
         return out
 
 
-def fluid_budget(state, rho: float) -> tuple[float, np.ndarray, float]:
-    """(fluid volume, linear momentum (2,), kinetic energy) of the fluid."""
-    n = state.n
-    fluid = state.kind[:n] == Kind.FLUID
-    vol = state.volume[:n][fluid]
-    vel = state.velocity[:n][fluid]
-    mass = rho * vol
-    momentum = (mass[:, None] * vel).sum(axis=0)
-    kinetic = 0.5 * float((mass * (vel * vel).sum(axis=1)).sum())
-    return float(vol.sum()), momentum, kinetic
-
-
-def dam_break_front(state, neighbours, l0: float, radius: float, min_neighbours: int):
-    """Front = max x of fluid particles with enough close fluid neighbours, + l0/2.
-
-    Column height = max y of such particles in the first column at the left wall, + l0/2.
-    Measured from the left wall's inner face (x = 0) and the floor (y = 0).
+def dam_break_front(state, close_count: np.ndarray, l0: float, min_neighbours: int):
+    """Front = max x + l/2 of fluid particles with at least ``min_neighbours`` close fluid
+    neighbours (isolated splashes do not count); column height = max y + l/2 of such particles
+    in the first column (x < l0) at the left wall.  From the left wall's inner face (x = 0) and
+    the floor (y = 0).
     """
     n = state.n
-    counts = np.empty(n, np.int64)
-    close_fluid_neighbours(
-        state.position, state.kind, n, neighbours.indptr, neighbours.indices, radius, counts
-    )
-    ok = (state.kind[:n] == Kind.FLUID) & (counts >= min_neighbours)
+    ok = (state.kind[:n] == Kind.FLUID) & (close_count[:n] >= min_neighbours)
     if not ok.any():
         return np.nan, np.nan
     pos = state.position[:n][ok]
@@ -59,11 +42,3 @@ def dam_break_front(state, neighbours, l0: float, radius: float, min_neighbours:
     column = pos[:, 0] < l0
     height = float((pos[column, 1] + half[column]).max()) if column.any() else 0.0
     return front, height
-
-
-def nearest_pair(state, neighbours) -> float:
-    return float(
-        nearest_fluid_distance(
-            state.position, state.kind, state.n, neighbours.indptr, neighbours.indices
-        )
-    )

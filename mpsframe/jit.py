@@ -27,14 +27,31 @@ from numba.core.dispatcher import Dispatcher
 __all__ = ["njit", "pair_function", "stable_jit_function", "jit_function_key"]
 
 
-def jit_function_key(func: Dispatcher) -> str:
-    """A key for a jitted function that is stable across processes and changes with its code."""
-    py = func.py_func
+def _code_digest(py, digest, seen: set[int]) -> None:
+    """Hash a function's bytecode, constants, and the globals and closure values it reads."""
+    if id(py) in seen:
+        return
+    seen.add(id(py))
     code = py.__code__
-    digest = hashlib.sha256()
     digest.update(code.co_code)
     digest.update(repr(code.co_consts).encode())
     digest.update(repr(code.co_names).encode())
+    values = [py.__globals__.get(name) for name in code.co_names]
+    values += [cell.cell_contents for cell in (py.__closure__ or ())]
+    for value in values:
+        if isinstance(value, Dispatcher):
+            _code_digest(value.py_func, digest, seen)
+        elif isinstance(value, int | float | complex | str | bytes | bool | tuple):
+            digest.update(repr(value).encode())
+
+
+def jit_function_key(func: Dispatcher) -> str:
+    """A key for a jitted function that is stable across processes and changes with its code,
+    with the numeric globals and closure values it reads, and with the jitted functions it
+    calls."""
+    py = func.py_func
+    digest = hashlib.sha256()
+    _code_digest(py, digest, set())
     return f"mpsframe:{py.__module__}.{py.__qualname__}:{digest.hexdigest()[:16]}"
 
 

@@ -15,6 +15,7 @@ from mpsframe.interfaces import (
     RefinementCriterion,
     SurfaceTreatment,
 )
+from mpsframe.jit import stable_jit_function
 from mpsframe.normalisation import OperatorConstants, operator_constants
 from mpsframe.registry import Registry, get_registry
 
@@ -82,6 +83,14 @@ def build_method(config, registry: Registry | None = None) -> Method:
             "refinement",
         )
     }
+    # the loops receive these as arguments: give each a stable key for numba's disk cache
+    for fn in (
+        parts["kernel"].weight,
+        parts["gradient"].value,
+        parts["gradient"].geometry,
+        parts["laplacian"].pair_weight,
+    ):
+        stable_jit_function(fn)
     constants = operator_constants(
         parts["kernel"], parts["gradient"], parts["laplacian"], ctx.l0, m.normalisation, ctx.dim
     )

@@ -39,7 +39,40 @@ def _bin_particles(pos, n, x0, y0, inv_cell, nx, ny):
 
 
 @njit(cache=True, parallel=True)
-def _count_neighbours(pos, kind, n, cell_start, order, cell_of, nx, ny, cutoff2, counts):
+def _candidate_bounds(kind, n, cell_start, cell_of, nx, ny, bounds):
+    """Upper bound of each row's length: the particles in its 3 x 3 cells."""
+    for i in prange(n):
+        if kind[i] == _DUMMY:
+            bounds[i] = 0
+            continue
+        c = cell_of[i]
+        cx = c % nx
+        cy = c // nx
+        m = 0
+        for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
+            x0 = gy * nx + max(cx - 1, 0)
+            x1 = gy * nx + min(cx + 1, nx - 1)
+            m += cell_start[x1 + 1] - cell_start[x0]
+        bounds[i] = m
+
+
+@njit(cache=True, parallel=True)
+def _gather_neighbours(
+    pos,
+    sorted_pos,
+    kind,
+    n,
+    cell_start,
+    order,
+    cell_of,
+    nx,
+    ny,
+    cutoff2,
+    offsets,
+    buffer,
+    counts,
+):
+    """One distance pass: each row's neighbours into its slot of ``buffer``."""
     for i in prange(n):
         if kind[i] == _DUMMY:
             counts[i] = 0
@@ -47,42 +80,31 @@ def _count_neighbours(pos, kind, n, cell_start, order, cell_of, nx, ny, cutoff2,
         c = cell_of[i]
         cx = c % nx
         cy = c // nx
-        m = 0
+        xi = pos[i, 0]
+        yi = pos[i, 1]
+        p = offsets[i]
         for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
-            for gx in range(max(cx - 1, 0), min(cx + 2, nx)):
-                g = gy * nx + gx
-                for k in range(cell_start[g], cell_start[g + 1]):
+            # the three cells of a row of the stencil are contiguous in the sorted order
+            k0 = cell_start[gy * nx + max(cx - 1, 0)]
+            k1 = cell_start[gy * nx + min(cx + 1, nx - 1) + 1]
+            for k in range(k0, k1):
+                dx = sorted_pos[k, 0] - xi
+                dy = sorted_pos[k, 1] - yi
+                if dx * dx + dy * dy < cutoff2:
                     j = order[k]
-                    if j == i:
-                        continue
-                    dx = pos[j, 0] - pos[i, 0]
-                    dy = pos[j, 1] - pos[i, 1]
-                    if dx * dx + dy * dy < cutoff2:
-                        m += 1
-        counts[i] = m
+                    if j != i:
+                        buffer[p] = j
+                        p += 1
+        counts[i] = p - offsets[i]
 
 
 @njit(cache=True, parallel=True)
-def _fill_neighbours(pos, kind, n, cell_start, order, cell_of, nx, ny, cutoff2, indptr, indices):
+def _compact(n, offsets, buffer, indptr, indices):
     for i in prange(n):
-        if kind[i] == _DUMMY:
-            continue
-        c = cell_of[i]
-        cx = c % nx
-        cy = c // nx
-        p = indptr[i]
-        for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
-            for gx in range(max(cx - 1, 0), min(cx + 2, nx)):
-                g = gy * nx + gx
-                for k in range(cell_start[g], cell_start[g + 1]):
-                    j = order[k]
-                    if j == i:
-                        continue
-                    dx = pos[j, 0] - pos[i, 0]
-                    dy = pos[j, 1] - pos[i, 1]
-                    if dx * dx + dy * dy < cutoff2:
-                        indices[p] = j
-                        p += 1
+        src = offsets[i]
+        dst = indptr[i]
+        for q in range(indptr[i + 1] - indptr[i]):
+            indices[dst + q] = buffer[src + q]
 
 
 @njit(cache=True, parallel=True)
@@ -101,7 +123,7 @@ def build_csr(
 ) -> tuple[np.ndarray, np.ndarray]:
     """CSR (indptr, indices) of all pairs closer than ``cutoff``; dummy rows are empty."""
     if n == 0:
-        return np.zeros(1, np.int64), np.zeros(0, np.int64)
+        return np.zeros(1, np.int64), np.zeros(0, np.int32)
     p = pos[:n]
     lo = p.min(axis=0) - 1e-12
     hi = p.max(axis=0)
@@ -109,13 +131,32 @@ def build_csr(
     nx = max(int((hi[0] - lo[0]) * inv_cell) + 1, 1)
     ny = max(int((hi[1] - lo[1]) * inv_cell) + 1, 1)
     cell_start, order, cell_of = _bin_particles(pos, n, lo[0], lo[1], inv_cell, nx, ny)
+    bounds = np.empty(n, np.int64)
+    _candidate_bounds(kind, n, cell_start, cell_of, nx, ny, bounds)
+    offsets = np.zeros(n + 1, np.int64)
+    np.cumsum(bounds, out=offsets[1:])
+    buffer = np.empty(offsets[-1], np.int32)
     counts = np.empty(n, np.int64)
-    c2 = cutoff * cutoff
-    _count_neighbours(pos, kind, n, cell_start, order, cell_of, nx, ny, c2, counts)
+    sorted_pos = pos[order]
+    _gather_neighbours(
+        pos,
+        sorted_pos,
+        kind,
+        n,
+        cell_start,
+        order,
+        cell_of,
+        nx,
+        ny,
+        cutoff * cutoff,
+        offsets,
+        buffer,
+        counts,
+    )
     indptr = np.zeros(n + 1, np.int64)
     np.cumsum(counts, out=indptr[1:])
-    indices = np.empty(indptr[-1], np.int64)
-    _fill_neighbours(pos, kind, n, cell_start, order, cell_of, nx, ny, c2, indptr, indices)
+    indices = np.empty(indptr[-1], np.int32)
+    _compact(n, offsets, buffer, indptr, indices)
     return indptr, indices
 
 
@@ -128,7 +169,7 @@ class NeighbourList:
         self.cutoff = float(cutoff)
         self.skin = float(skin)
         self.indptr = np.zeros(1, np.int64)
-        self.indices = np.zeros(0, np.int64)
+        self.indices = np.zeros(0, np.int32)
         self._reference = np.zeros((0, 2))
         self._n = -1
         self.builds = 0

@@ -265,32 +265,42 @@ def extrapolate_dummy_pressure(pos, p, kind, anchor, n, rho, ax, ay):
 
 
 @njit(cache=True, parallel=True)
-def close_fluid_neighbours(pos, kind, n, indptr, indices, radius, out):
-    """Number of fluid neighbours within ``radius`` of each fluid particle (front detection)."""
-    r2max = radius * radius
+def explicit_update(pos, vel, acc, kind, n, gx, gy, dt):
+    """u* = u + dt (a + g), r* = r + dt u* for fluid particles."""
     for i in prange(n):
-        out[i] = 0
         if kind[i] != FLUID:
             continue
-        m = 0
-        for k in range(indptr[i], indptr[i + 1]):
-            j = indices[k]
-            if kind[j] != FLUID:
-                continue
-            dx = pos[j, 0] - pos[i, 0]
-            dy = pos[j, 1] - pos[i, 1]
-            if dx * dx + dy * dy < r2max:
-                m += 1
-        out[i] = m
+        vel[i, 0] += dt * (acc[i, 0] + gx)
+        vel[i, 1] += dt * (acc[i, 1] + gy)
+        pos[i, 0] += dt * vel[i, 0]
+        pos[i, 1] += dt * vel[i, 1]
 
 
 @njit(cache=True, parallel=True)
-def nearest_fluid_distance(pos, kind, n, indptr, indices):
-    """Smallest distance between two fluid particles in the list (inf if none)."""
-    best = np.full(n, np.inf)
+def pressure_update(pos, vel, grad, kind, n, rho, dt):
+    """u' = -dt/rho grad P: u^{n+1} = u* + u', r^{n+1} = r* + dt u' for fluid particles."""
+    f = -dt / rho
     for i in prange(n):
         if kind[i] != FLUID:
             continue
+        dux = f * grad[i, 0]
+        duy = f * grad[i, 1]
+        vel[i, 0] += dux
+        vel[i, 1] += duy
+        pos[i, 0] += dt * dux
+        pos[i, 1] += dt * duy
+
+
+@njit(cache=True, parallel=True)
+def fluid_neighbourhood(pos, kind, n, indptr, indices, radius, close_count):
+    """Per fluid particle: fluid neighbours within ``radius``; returns the nearest fluid pair."""
+    r2max = radius * radius
+    best = np.full(n, np.inf)
+    for i in prange(n):
+        close_count[i] = 0
+        if kind[i] != FLUID:
+            continue
+        m = 0
         b = np.inf
         for k in range(indptr[i], indptr[i + 1]):
             j = indices[k]
@@ -299,7 +309,69 @@ def nearest_fluid_distance(pos, kind, n, indptr, indices):
             dx = pos[j, 0] - pos[i, 0]
             dy = pos[j, 1] - pos[i, 1]
             d = dx * dx + dy * dy
+            if d < r2max:
+                m += 1
             if d < b:
                 b = d
+        close_count[i] = m
         best[i] = b
     return np.sqrt(best.min()) if n > 0 else np.inf
+
+
+@njit(cache=True, parallel=True)
+def fluid_summary(pos, vel, p, vol, kind, n, grad_solid, grad_surface, visc_solid, box):
+    """Reductions over fluid particles for the diagnostics, in one pass.
+
+    Returns (volume, Vux, Vuy, V|u|^2, max |u|, max P, penetrations, V gs_x, V gs_y,
+    V gf_x, V gf_y, V vs_x, V vs_y); ``box`` = (x_lo, x_hi, y_lo, y_hi) of the first wall
+    layer's centre lines (penetration = a fluid particle outside it).
+    """
+    volume = 0.0
+    mx = 0.0
+    my = 0.0
+    ke = 0.0
+    umax = 0.0
+    pmax = -np.inf
+    pen = 0
+    gsx = 0.0
+    gsy = 0.0
+    gfx = 0.0
+    gfy = 0.0
+    vsx = 0.0
+    vsy = 0.0
+    for i in prange(n):
+        if kind[i] != FLUID:
+            continue
+        v = vol[i]
+        u2 = vel[i, 0] * vel[i, 0] + vel[i, 1] * vel[i, 1]
+        volume += v
+        mx += v * vel[i, 0]
+        my += v * vel[i, 1]
+        ke += v * u2
+        umax = max(umax, u2)
+        pmax = max(pmax, p[i])
+        x = pos[i, 0]
+        y = pos[i, 1]
+        if x < box[0] or x > box[1] or y < box[2] or y > box[3]:
+            pen += 1
+        gsx += v * grad_solid[i, 0]
+        gsy += v * grad_solid[i, 1]
+        gfx += v * grad_surface[i, 0]
+        gfy += v * grad_surface[i, 1]
+        vsx += v * visc_solid[i, 0]
+        vsy += v * visc_solid[i, 1]
+    return (
+        volume,
+        mx,
+        my,
+        ke,
+        np.sqrt(umax),
+        pmax,
+        pen,
+        gsx,
+        gsy,
+        gfx,
+        gfy,
+        vsx,
+        vsy,
+    )

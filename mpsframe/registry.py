@@ -57,9 +57,10 @@ def unknown_name_message(name: object, allowed: list[str]) -> str:
     """``'cgg' is not one of amg, cg (did you mean 'cg'?)``."""
     msg = f"{name!r} is not one of {', '.join(allowed)}"
     if isinstance(name, str):
-        close = difflib.get_close_matches(name, allowed, n=1) or [
-            a for a in allowed if name and (a.startswith(name) or name.startswith(a))
-        ][:1]
+        close = (
+            difflib.get_close_matches(name, allowed, n=1)
+            or [a for a in allowed if name and (a.startswith(name) or name.startswith(a))][:1]
+        )
         if close:
             msg += f" (did you mean {close[0]!r}?)"
     return msg

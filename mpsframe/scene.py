@@ -26,13 +26,12 @@ class TankGeometry:
     closed_top: bool
     spacing: tuple[float, float]
 
-    def penetrated(self, pos: np.ndarray) -> np.ndarray:
-        """Mask of points behind the first wall layer's centre line."""
+    def wall_line_box(self) -> np.ndarray:
+        """(x_lo, x_hi, y_lo, y_hi) of the first wall layer's centre lines: a fluid particle
+        outside it has penetrated the wall (no ceiling: y_hi = inf)."""
         hx, hy = 0.5 * self.spacing[0], 0.5 * self.spacing[1]
-        out = (pos[:, 0] < -hx) | (pos[:, 0] > self.width + hx) | (pos[:, 1] < -hy)
-        if self.closed_top:
-            out |= pos[:, 1] > self.height + hy
-        return out
+        top = self.height + hy if self.closed_top else np.inf
+        return np.array([-hx, self.width + hx, -hy, top])
 
 
 @dataclass

@@ -19,16 +19,21 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from mpsframe.config import dump_config
-from mpsframe.diagnostics import DiagnosticsLog, dam_break_front, fluid_budget, nearest_pair
+from mpsframe.diagnostics import DiagnosticsLog, dam_break_front
 from mpsframe.interfaces import SurfaceFlags
 from mpsframe.method import Method, build_method
 from mpsframe.neighbors import NeighbourList
 from mpsframe.operators import (
+    explicit_update,
     extrapolate_dummy_pressure,
+    fluid_neighbourhood,
+    fluid_summary,
     number_density,
     pressure_gradient,
+    pressure_update,
     viscous_acceleration,
 )
 from mpsframe.output.hdf5 import RunWriter
@@ -97,8 +102,8 @@ class _Workspace:
         self.grad_solid = np.zeros((capacity, 2))
         self.grad_surface = np.zeros((capacity, 2))
         self.divergence = np.zeros(capacity)
-        self.u_star = np.zeros((capacity, 2))
         self.n_previous = np.zeros(capacity)
+        self.close_count = np.zeros(capacity, np.int64)
 
 
 class Simulation:
@@ -113,6 +118,9 @@ class Simulation:
         registry=None,
     ) -> None:
         self.config = config
+        # numba's threads do the work; a multithreaded BLAS (the deflation's small Cholesky,
+        # AMG) would spin on the same cores and slow every parallel loop down 2-3x.
+        threadpool_limits(1, user_api="blas")
         self.method: Method = build_method(config, registry)
         self.scene = build_scene(config, self.method.kernel.support)
         self.state = self.scene.state
@@ -264,11 +272,9 @@ class Simulation:
             w.viscous,
             w.viscous_solid,
         )
-        fluid = s.kind[: s.n] == Kind.FLUID
-        g = np.array([0.0, -self.config.fluid.g])
-        s.velocity[: s.n][fluid] += dt * (w.viscous[: s.n][fluid] + g)
-        s.position[: s.n][fluid] += dt * s.velocity[: s.n][fluid]
-        w.u_star[: s.n] = s.velocity[: s.n]
+        explicit_update(
+            s.position, s.velocity, w.viscous, s.kind, s.n, 0.0, -self.config.fluid.g, dt
+        )
 
     def _classify_surface(self) -> None:
         """Surface flags from n*; with ``source_density: previous`` the PND source uses n^n."""
@@ -347,73 +353,74 @@ class Simulation:
             w.grad_solid,
             w.grad_surface,
         )
-        fluid = s.kind[: s.n] == Kind.FLUID
-        du = -dt / self.config.fluid.rho * w.grad[: s.n][fluid]
-        s.velocity[: s.n][fluid] += du
-        s.position[: s.n][fluid] += dt * du
+        pressure_update(s.position, s.velocity, w.grad, s.kind, s.n, self.config.fluid.rho, dt)
 
     # --- diagnostics and guards ---------------------------------------------------------
 
     def _record(self, dt: float, collision, raw_min: float, n_negative: int) -> None:
-        s, w, cfg = self.state, self.work, self.config
-        n = s.n
-        rho = cfg.fluid.rho
-        fluid = s.kind[:n] == Kind.FLUID
-        vol = s.volume[:n][fluid]
-        volume, momentum, kinetic = fluid_budget(s, rho)
-        wall_impulse = (
-            dt
-            * (
-                -(vol[:, None] * w.grad_solid[:n][fluid]).sum(axis=0)
-                + rho * (vol[:, None] * w.viscous_solid[:n][fluid]).sum(axis=0)
-            )
-            + collision.wall_impulse
+        s, w, cfg, nb = self.state, self.work, self.config, self.neighbours
+        n, rho = s.n, cfg.fluid.rho
+        (vol, mx, my, v_u2, umax, pmax, pen, gsx, gsy, gfx, gfy, vsx, vsy) = fluid_summary(
+            s.position,
+            s.velocity,
+            s.pressure,
+            s.volume,
+            s.kind,
+            n,
+            w.grad_solid,
+            w.grad_surface,
+            w.viscous_solid,
+            self._penetration_box,
         )
-        surface_impulse = -dt * (vol[:, None] * w.grad_surface[:n][fluid]).sum(axis=0)
+        nearest = fluid_neighbourhood(
+            s.position,
+            s.kind,
+            n,
+            nb.indptr,
+            nb.indices,
+            cfg.diagnostics.front_radius * cfg.scene.l0,
+            w.close_count,
+        )
+        wall_impulse = dt * np.array([rho * vsx - gsx, rho * vsy - gsy]) + collision.wall_impulse
         solve = self.last_solve
         row = dict(
             time=self.time,
             step=self.step_index,
             dt=dt,
             n_particles=n,
-            n_fluid=int(fluid.sum()),
+            n_fluid=int(np.count_nonzero(s.kind[:n] == Kind.FLUID)),
             wall_time=_time.perf_counter() - getattr(self, "_start", _time.perf_counter()),
-            fluid_volume=volume,
-            momentum=momentum,
-            kinetic_energy=kinetic,
+            fluid_volume=vol,
+            momentum=np.array([rho * mx, rho * my]),
+            kinetic_energy=0.5 * rho * v_u2,
             ppe_iterations=solve.iterations,
             ppe_residual=solve.residual,
-            wall_penetrations=self._penetrations(),
+            wall_penetrations=pen,
             wall_impulse=wall_impulse,
-            surface_impulse=surface_impulse,
+            surface_impulse=-dt * np.array([gfx, gfy]),
             n_collisions=collision.n_collisions,
-            neighbour_builds=self.neighbours.builds,
-            max_velocity=max_fluid_speed(s),
-            max_pressure=float(s.pressure[:n][fluid].max()) if fluid.any() else 0.0,
+            neighbour_builds=nb.builds,
+            max_velocity=umax,
+            max_pressure=pmax,
             min_pressure_solved=raw_min,
             n_negative_pressure=n_negative,
-            nearest_fluid_pair=nearest_pair(s, self.neighbours),
+            nearest_fluid_pair=nearest,
         )
         if cfg.diagnostics.dam_break:
             front, height = dam_break_front(
-                s,
-                self.neighbours,
-                cfg.scene.l0,
-                cfg.diagnostics.front_radius * cfg.scene.l0,
-                cfg.diagnostics.front_neighbours,
+                s, w.close_count, cfg.scene.l0, cfg.diagnostics.front_neighbours
             )
             row["front_position"] = front
             row["column_height"] = height
         self.log.record(**row)
         self._last_row = row
 
-    def _penetrations(self) -> int:
+    @property
+    def _penetration_box(self) -> np.ndarray:
         tank = self.scene.tank
         if tank is None:
-            return 0
-        s = self.state
-        fluid = s.kind[: s.n] == Kind.FLUID
-        return int(tank.penetrated(s.position[: s.n][fluid]).sum())
+            return np.array([-np.inf, np.inf, -np.inf, np.inf])
+        return tank.wall_line_box()
 
     def _check_stability(self) -> None:
         s = self.state

@@ -9,6 +9,8 @@ aggregation as a CG preconditioner whose hierarchy is reused over several steps.
 from __future__ import annotations
 
 import numpy as np
+from mpsframe_plugins.deflation import DeflationSpace
+from mpsframe_plugins.solvers_common import diagonal_inverse, matvec_dot, residual
 from numba import njit, prange
 from pydantic import Field
 
@@ -20,40 +22,6 @@ class IterativeParams(Params):
     tol: float = Field(1e-8, gt=0, lt=1, description="relative residual ||b - Ax|| / ||b||")
     maxiter: int = Field(5000, gt=0, description="iteration limit per solve")
     warm_start: bool = Field(True, description="start from the previous step's pressure")
-
-
-@njit(cache=True, parallel=True)
-def _diagonal(indptr, indices, data, out):
-    for i in prange(out.shape[0]):
-        d = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            if indices[k] == i:
-                d += data[k]
-        out[i] = d
-
-
-@njit(cache=True, parallel=True)
-def _residual(indptr, indices, data, x, b, r):
-    rr = 0.0
-    for i in prange(b.shape[0]):
-        s = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            s += data[k] * x[indices[k]]
-        r[i] = b[i] - s
-        rr += r[i] * r[i]
-    return rr
-
-
-@njit(cache=True, parallel=True)
-def _matvec_dot(indptr, indices, data, p, q):
-    pq = 0.0
-    for i in prange(p.shape[0]):
-        s = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            s += data[k] * p[indices[k]]
-        q[i] = s
-        pq += p[i] * s
-    return pq
 
 
 @njit(cache=True, parallel=True)
@@ -86,12 +54,9 @@ def jacobi_pcg(indptr, indices, data, b, x, tol, maxiter):
     if bnorm == 0.0:
         x[:] = 0.0
         return 0, 0.0
-    dinv = np.empty(n)
-    _diagonal(indptr, indices, data, dinv)
-    for i in range(n):
-        dinv[i] = 1.0 / dinv[i] if dinv[i] != 0.0 else 1.0
+    dinv = diagonal_inverse(indptr, indices, data, n)
     r = np.empty(n)
-    rr = _residual(indptr, indices, data, x, b, r)
+    rr = residual(indptr, indices, data, x, b, r)
     if np.sqrt(rr) <= tol * bnorm:
         return 0, np.sqrt(rr) / bnorm
     z = r * dinv
@@ -100,7 +65,7 @@ def jacobi_pcg(indptr, indices, data, b, x, tol, maxiter):
     rz = np.dot(r, z)
     it = 0
     while it < maxiter:
-        pq = _matvec_dot(indptr, indices, data, p, q)
+        pq = matvec_dot(indptr, indices, data, p, q)
         if pq <= 0.0:
             break
         alpha = rz / pq
@@ -122,18 +87,41 @@ def _relative_residual(a, x, b) -> float:
     return float(np.linalg.norm(b - a @ x)) / bn if bn > 0 else 0.0
 
 
+class CGParams(IterativeParams):
+    deflation: bool = Field(
+        True,
+        description="deflate the smooth modes with a geometric coarse space (fewer iterations)",
+    )
+    deflation_cell: float = Field(
+        6.0, ge=1.0, description="side of the deflation aggregates, in units of l0"
+    )
+
+
 class ConjugateGradient(PressureSolver):
-    """Jacobi-preconditioned CG (numba); the default."""
+    """Jacobi-preconditioned CG in numba, deflated by aggregates of the unknowns (default)."""
 
     name = "cg"
-    summary = "conjugate gradients + Jacobi (numba, parallel), warm start"
-    Params = IterativeParams
+    summary = "conjugate gradients + Jacobi (numba), deflated coarse space, warm start"
+    Params = CGParams
 
     def solve(self, system, x0, structure_changed):
-        indptr, indices, data, b = system.indptr, system.indices, system.data, system.rhs
-        x = _start(x0, b.shape[0], self.params.warm_start)
-        it, res = jacobi_pcg(indptr, indices, data, b, x, self.params.tol, self.params.maxiter)
-        return SolveResult(x, int(it), float(res), res <= self.params.tol)
+        p = self.params
+        b = system.rhs
+        x = _start(x0, b.shape[0], p.warm_start)
+        if p.deflation and b.shape[0] > 0:
+            space = DeflationSpace(
+                system.indptr,
+                system.indices,
+                system.data,
+                system.coordinates,
+                p.deflation_cell * self.context.l0,
+            )
+            it, res = space.solve(
+                system.indptr, system.indices, system.data, b, x, p.tol, p.maxiter
+            )
+        else:
+            it, res = jacobi_pcg(system.indptr, system.indices, system.data, b, x, p.tol, p.maxiter)
+        return SolveResult(x, int(it), float(res), res <= p.tol)
 
 
 def _csr(indptr, indices, data, n):

@@ -63,13 +63,18 @@ def test_literal_choice_suggests(tmp_path):
 
 
 def test_missing_required_section(tmp_path):
-    p = _write(tmp_path, "scene: {l0: 0.01, fluid: [{x: [0, 0.1], y: [0, 0.1]}], domain: [[0, 1], [0, 1]]}\n")
+    p = _write(
+        tmp_path,
+        "scene: {l0: 0.01, fluid: [{x: [0, 0.1], y: [0, 0.1]}], domain: [[0, 1], [0, 1]]}\n",
+    )
     assert _error(p) == "config error: time: required key is missing"
 
 
 def test_fluid_block_outside_the_tank(tmp_path):
     msg = _error(_base(tmp_path), ["scene.fluid=[{x: [0.0, 0.5], y: [0.0, 0.1]}]"])
-    assert msg.startswith("config error: scene.fluid[0]: block [0.0, 0.5] x [0.0, 0.1] lies outside")
+    assert msg.startswith(
+        "config error: scene.fluid[0]: block [0.0, 0.5] x [0.0, 0.1] lies outside"
+    )
 
 
 def test_yaml_syntax_error_names_the_line(tmp_path):
@@ -91,7 +96,9 @@ def test_missing_file_and_missing_or_cyclic_extends(tmp_path):
 
 
 def test_extends_and_set_compose(tmp_path):
-    child = _write(tmp_path, f"extends: {CONFIGS / 'dam_break.yaml'}\nmethod:\n  pressure: {{tol: 1.0e-6}}\n")
+    child = _write(
+        tmp_path, f"extends: {CONFIGS / 'dam_break.yaml'}\nmethod:\n  pressure: {{tol: 1.0e-6}}\n"
+    )
     cfg = load_config(child, ["time.end=0.2", "method.surface.type=classic"])
     assert cfg.method.pressure.type == "cg" and cfg.method.pressure.tol == 1e-6
     assert cfg.time.end == 0.2 and cfg.method.surface.type == "classic"
@@ -100,9 +107,17 @@ def test_extends_and_set_compose(tmp_path):
 
 def test_cli_exit_code_2_and_one_line_without_traceback(tmp_path):
     proc = subprocess.run(
-        [sys.executable, "-m", "mpsframe", "validate", str(CONFIGS / "dam_break.yaml"),
-         "--set", "method.kernel.type=cubic"],
-        capture_output=True, text=True,
+        [
+            sys.executable,
+            "-m",
+            "mpsframe",
+            "validate",
+            str(CONFIGS / "dam_break.yaml"),
+            "--set",
+            "method.kernel.type=cubic",
+        ],
+        capture_output=True,
+        text=True,
     )
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()

@@ -25,18 +25,51 @@ def _evaluate(points, phi, rule="lattice", kernel="cubic_spline", gradient="mome
     nd = np.zeros(n)
     self_w = k.weight(0.0, k.h) if k.includes_self else 0.0
     number_density(
-        state.position, state.volume, state.kind, n, nb.indptr, nb.indices, k.weight, k.h,
-        k.support, self_w, nd,
+        state.position,
+        state.volume,
+        state.kind,
+        n,
+        nb.indptr,
+        nb.indices,
+        k.weight,
+        k.h,
+        k.support,
+        self_w,
+        nd,
     )
     grad = np.zeros((n, 2))
     gradient_of_scalar(
-        state.position, phi, state.volume, state.kind, n, nb.indptr, nb.indices, k.weight, k.h,
-        k.support, g.value, g.geometry, g.needs_minimum, c.c_grad, grad,
+        state.position,
+        phi,
+        state.volume,
+        state.kind,
+        n,
+        nb.indptr,
+        nb.indices,
+        k.weight,
+        k.h,
+        k.support,
+        g.value,
+        g.geometry,
+        g.needs_minimum,
+        c.c_grad,
+        grad,
     )
     lp = np.zeros(n)
     laplacian_of_scalar(
-        state.position, phi**2, state.volume, state.kind, n, nb.indptr, nb.indices, k.weight,
-        k.h, k.support, lap.pair_weight, c.c_lap, lp,
+        state.position,
+        phi**2,
+        state.volume,
+        state.kind,
+        n,
+        nb.indptr,
+        nb.indices,
+        k.weight,
+        k.h,
+        k.support,
+        lap.pair_weight,
+        c.c_lap,
+        lp,
     )
     centre = np.abs(points).max(axis=1) < np.abs(points).max() - k.support - 1.0
     return nd, grad, lp, centre, c
@@ -114,8 +147,21 @@ def test_pair_part_of_eq9_conserves_momentum_for_any_cloud_and_pressure():
     p = rng.normal(0, 1e3, 600)
     grad = np.zeros((600, 2))
     gradient_of_scalar(
-        state.position, p, state.volume, state.kind, state.n, nb.indptr, nb.indices, k.weight,
-        k.h, k.support, g.value, g.geometry, g.needs_minimum, c.c_grad, grad,
+        state.position,
+        p,
+        state.volume,
+        state.kind,
+        state.n,
+        nb.indptr,
+        nb.indices,
+        k.weight,
+        k.h,
+        k.support,
+        g.value,
+        g.geometry,
+        g.needs_minimum,
+        c.c_grad,
+        grad,
     )
     total = (state.volume[:600, None] * grad).sum(axis=0)
     scale = (state.volume[:600, None] * np.abs(grad)).sum()

@@ -134,6 +134,7 @@ METHOD_SLOTS: dict[str, str] = {
 }
 
 
+@lru_cache(maxsize=None)
 def component_model(registry: Registry, slot: str, name: str) -> type[BaseModel]:
     """The params model of one component with its ``type`` tag added."""
     cls = registry.get(slot, name)

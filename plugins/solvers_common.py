@@ -1,0 +1,45 @@
+"""Sparse kernels shared by the numba solvers: diagonal, residual, fused SpMV + dot."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, parallel=True)
+def diagonal_inverse(indptr, indices, data, n):
+    """1 / A_ii (1 where the diagonal is zero): the Jacobi preconditioner."""
+    out = np.empty(n)
+    for i in prange(n):
+        d = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            if indices[k] == i:
+                d += data[k]
+        out[i] = 1.0 / d if d != 0.0 else 1.0
+    return out
+
+
+@njit(cache=True, parallel=True)
+def residual(indptr, indices, data, x, b, r):
+    """r = b - A x; returns ||r||^2."""
+    rr = 0.0
+    for i in prange(b.shape[0]):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * x[indices[k]]
+        r[i] = b[i] - s
+        rr += r[i] * r[i]
+    return rr
+
+
+@njit(cache=True, parallel=True)
+def matvec_dot(indptr, indices, data, p, q):
+    """q = A p; returns p . q."""
+    pq = 0.0
+    for i in prange(p.shape[0]):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * p[indices[k]]
+        q[i] = s
+        pq += p[i] * s
+    return pq

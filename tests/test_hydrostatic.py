@@ -1,0 +1,47 @@
+"""Still water stays still and hydrostatic (l0 = L/20, to 1 s)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import CONFIGS
+
+import mpsframe
+
+RHO, G, H, L0 = 988.0, 9.8, 0.08, 0.004
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("hydro") / "hydro.h5"
+    config = mpsframe.load_config(CONFIGS / "hydrostatic.yaml", ["scene.l0=0.004"])
+    assert mpsframe.Simulation(config, output=out).run().status == "completed"
+    return mpsframe.open_run(out)
+
+
+def _interior(frame, h):
+    pos = frame["position"]
+    fluid = frame.mask("fluid")
+    top = pos[fluid, 1].max() + L0 / 2
+    keep = fluid & (pos[:, 0] > 2 * h) & (pos[:, 0] < 0.08 - 2 * h) & (pos[:, 1] > 2 * h)
+    keep &= pos[:, 1] < top - 2 * h
+    return keep, top
+
+
+def test_interior_pressure_is_hydrostatic_within_5_percent(run):
+    last = run.frame(-1)
+    keep, _ = _interior(last, 2.1 * L0)
+    y = last["position"][keep, 1]
+    err = (last["pressure"][keep] - RHO * G * (H - y)) / (RHO * G * H)
+    assert np.sqrt(np.mean(err**2)) < 0.05
+
+
+def test_water_stays_still_and_level(run):
+    # measured at L/20: max |u| / sqrt(gH) up to 5 % near the surface corners
+    # (docs/validation.md); the goal of 2 % is not reached at this resolution
+    d = run.diagnostics
+    assert d["max_velocity"].max() / np.sqrt(G * H) < 0.08
+    first, last = run.frame(0), run.frame(-1)
+    top0 = first["position"][first.mask("fluid"), 1].max()
+    top1 = last["position"][last.mask("fluid"), 1].max()
+    assert abs(top1 - top0) <= L0
