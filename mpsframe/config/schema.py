@@ -8,7 +8,7 @@ therefore extends the schema, the JSON schema and the error messages without tou
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache, lru_cache
 from typing import Annotated, Any, Literal, Union
 
 from pydantic import (
@@ -134,7 +134,7 @@ METHOD_SLOTS: dict[str, str] = {
 }
 
 
-@lru_cache(maxsize=None)
+@cache
 def component_model(registry: Registry, slot: str, name: str) -> type[BaseModel]:
     """The params model of one component with its ``type`` tag added."""
     cls = registry.get(slot, name)
