@@ -12,6 +12,7 @@ pressure gradient (eq. 9) -> u^{n+1}, r^{n+1}
 
 from __future__ import annotations
 
+import json
 import math
 import time as _time
 from collections.abc import Callable
@@ -85,6 +86,26 @@ class RunResult:
     path: Path | None
 
 
+class PhaseClock:
+    """Wall time spent in each phase of the step, summed over the run."""
+
+    def __init__(self) -> None:
+        self.totals: dict[str, float] = {}
+        self._phase = ""
+
+    def __call__(self, phase: str) -> PhaseClock:
+        self._phase = phase
+        return self
+
+    def __enter__(self) -> None:
+        self._start = _time.perf_counter()
+
+    def __exit__(self, *exc) -> None:
+        self.totals[self._phase] = self.totals.get(self._phase, 0.0) + (
+            _time.perf_counter() - self._start
+        )
+
+
 class _Workspace:
     """Per-particle scratch arrays, grown with the state."""
 
@@ -136,6 +157,7 @@ class Simulation:
         self.progress = progress
         self.last_solve = None
         self._structure_changed = True
+        self.clock = PhaseClock()
 
     # --- public API ---------------------------------------------------------------------
 
@@ -182,6 +204,7 @@ class Simulation:
             writer.file.attrs["steps"] = self.step_index
             writer.file.attrs["end_time"] = self.time
             writer.file.attrs["wall_time"] = wall
+            writer.file.attrs["phase_times"] = json.dumps(self.clock.totals)
             writer.close()
             if bar is not None:
                 self._update_bar(bar)
@@ -190,26 +213,37 @@ class Simulation:
 
     def step(self) -> None:
         """One fractional step, as in the paper's flowchart."""
-        s, m = self.state, self.method
+        s, m, clock = self.state, self.method, self.clock
         rho = self.config.fluid.rho
         self.work.ensure(s.capacity)
         dt = self._time_step()
-        self._refine()
-        self.neighbours.update(s)
-        if m.source_density == "previous":
-            self._number_density(self.work.n_previous)
-        self._predict(dt)
-        collision = m.collision.apply(s, self.neighbours, dt, rho)
-        self.neighbours.update(s)
-        self._number_density(s.number_density)
-        self._classify_surface()
-        raw_min, n_negative = self._solve_pressure(dt)
-        self._correct(dt)
+        with clock("refinement"):
+            self._refine()
+        with clock("neighbours"):
+            self.neighbours.update(s)
+        with clock("explicit"):
+            if m.source_density == "previous":
+                self._number_density(self.work.n_previous)
+            self._predict(dt)
+        with clock("collision"):
+            collision = m.collision.apply(s, self.neighbours, dt, rho)
+        with clock("neighbours"):
+            self.neighbours.update(s)
+        with clock("number_density"):
+            self._number_density(s.number_density)
+            self._classify_surface()
+        with clock("ppe_assembly"):
+            system = self._assemble_pressure(dt)
+        with clock("ppe_solve"):
+            raw_min, n_negative = self._solve_pressure(system)
+        with clock("correction"):
+            self._correct(dt)
         self.time += dt
         self.step_index += 1
         self.dt = dt
-        self._record(dt, collision, raw_min, n_negative)
-        self._check_stability()
+        with clock("diagnostics"):
+            self._record(dt, collision, raw_min, n_negative)
+            self._check_stability()
 
     # --- the steps of Fig. 4a -----------------------------------------------------------
 
@@ -284,11 +318,11 @@ class Simulation:
         if m.source_density == "previous":
             w.flags.source_density[:n] = np.where(w.flags.mirror[:n], n0, w.n_previous[:n])
 
-    def _solve_pressure(self, dt: float) -> tuple[float, int]:
-        """Assemble and solve eq. 13; set fluid, wall and dummy pressures."""
+    def _assemble_pressure(self, dt: float):
+        """Eq. 13 at the predicted positions, in CSR."""
         s, m, w = self.state, self.method, self.work
         c = m.constants
-        system = assemble_ppe(
+        return assemble_ppe(
             s,
             self.neighbours,
             m.kernel,
@@ -303,6 +337,10 @@ class Simulation:
             dt,
             w.divergence,
         )
+
+    def _solve_pressure(self, system) -> tuple[float, int]:
+        """Solve the PPE; set fluid, wall and dummy pressures (clamped if so configured)."""
+        s, m = self.state, self.method
         x0 = s.pressure[system.particle_of]
         result = m.pressure.solve(system, x0, self._structure_changed)
         self._structure_changed = False
