@@ -107,6 +107,24 @@ def _param_table(cls) -> list:
     return rows
 
 
+def cmd_intervals(args) -> int:
+    from mpsframe.intervals import plot_feasible_region, solve_intervals, weight_dependence
+
+    best = solve_intervals(args.eq23, (args.weight_a, args.weight_b))
+    print(f"eq. 23 {args.eq23}, minimise {args.weight_a:g} a + {args.weight_b:g} b:")
+    for key, value in best.table().items():
+        unit = "" if key in ("a", "b") else " l0^2"
+        print(f"  {key:<6} = {value:.6g}{unit}")
+    print(f"  optimum unique: {'yes' if best.unique else 'no'}")
+    print("  weight ratio w_a/w_b -> (a, b):")
+    for res in weight_dependence(args.eq23):
+        print(f"    {res.weights[0] / res.weights[1]:>6.3g} -> ({res.a:.6g}, {res.b:.6g})")
+    if args.plot:
+        plot_feasible_region(args.eq23, args.plot)
+        print(f"  wrote {args.plot}")
+    return EXIT_OK
+
+
 def cmd_schema(args) -> int:
     from mpsframe.config import config_model
 
@@ -151,6 +169,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_parser("schema", help="print the configuration's JSON schema").set_defaults(
         func=cmd_schema
     )
+    iv = sub.add_parser("intervals", help="optimal resolution intervals (LP of eqs. 20-26)")
+    iv.add_argument("--eq23", choices=["printed", "corrected"], default="printed")
+    iv.add_argument("--weight-a", type=float, default=1.0, help="weight of a in the objective")
+    iv.add_argument("--weight-b", type=float, default=1.0, help="weight of b in the objective")
+    iv.add_argument("--plot", metavar="FILE", help="draw the feasible region (PNG or SVG)")
+    iv.set_defaults(func=cmd_intervals)
     return parser
 
 
@@ -167,6 +191,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
     except FileNotFoundError as exc:
         print(f"error: {exc}", file=sys.stderr)
+    except BrokenPipeError:  # output piped into head & co.
+        sys.stderr.close()
+        return EXIT_OK
     return EXIT_INPUT
 
 

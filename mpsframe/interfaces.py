@@ -37,6 +37,9 @@ class BuildContext:
     gravity: tuple[float, float]
     seed: int
     dim: int = 2
+    #: volume intervals (units of l0^2) of the background and of ``volume: auto`` regions
+    coarse_interval: tuple[float, float] = (0.25, 1.75)
+    fine_interval: tuple[float, float] = (1 / 7 - 0.12, 1 / 7 + 0.12)
 
 
 class Component(ABC):
@@ -207,10 +210,12 @@ class Collision(Component):
 
 
 class RefinementCriterion(Component):
-    """Decides which particles split or coalesce; called once per five-step cycle.
+    """Entry criterion: which refinement region each fluid particle belongs to.
 
-    The default ``none`` keeps a single resolution.  The split/coalesce engine belongs to the
-    core; a criterion only says which region (volume interval) each particle belongs to.
+    Called once per five-step split/coalesce cycle with the signed distance of every particle
+    centre to every region (negative inside).  The split/coalesce engine belongs to the core; it
+    then splits or merges particles whose volume lies outside their region's interval.  The
+    default ``none`` keeps a single resolution (``active`` is false and the cycle never runs).
     """
 
     slot = "refinement"
@@ -221,8 +226,34 @@ class RefinementCriterion(Component):
         return True
 
     @abstractmethod
-    def target_intervals(self, state: ParticleState, time: float) -> np.ndarray:
-        """Per active particle, the allowed volume interval (n, 2): [V_min, V_max] in m^2."""
+    def assign(
+        self, signed_distance: np.ndarray, diameter: np.ndarray, current: np.ndarray
+    ) -> np.ndarray:
+        """New region index per particle (-1: background) from ``signed_distance`` (n, R),
+        regions ordered by priority (the first region that claims a particle wins)."""
+
+
+class Region(Component):
+    """A refinement region: a shape (possibly moving) and the volume interval inside it.
+
+    ``volume`` is [V_min, V_max] in m^2 (the config gives it in units of l0^2 or ``auto`` for
+    the interval LP).  ``update`` is called before each split/coalesce check, so a region may
+    follow a prescribed motion or a body.
+    """
+
+    slot = "region"
+
+    @property
+    @abstractmethod
+    def volume(self) -> tuple[float, float]:
+        """[V_min, V_max] (m^2) of particles inside the region."""
+
+    @abstractmethod
+    def signed_distance(self, points: np.ndarray) -> np.ndarray:
+        """Signed distance (m) of each point to the region boundary, negative inside."""
+
+    def update(self, time: float, bodies: Any) -> None:
+        """Move the region to ``time`` (static regions do nothing)."""
 
 
 class MovingBody(Component):
@@ -250,6 +281,7 @@ INTERFACES: dict[str, type[Component]] = {
         SurfaceTreatment,
         Collision,
         RefinementCriterion,
+        Region,
         MovingBody,
     )
 }

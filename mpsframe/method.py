@@ -13,6 +13,7 @@ from mpsframe.interfaces import (
     LaplacianModel,
     PressureSolver,
     RefinementCriterion,
+    Region,
     SurfaceTreatment,
 )
 from mpsframe.jit import stable_jit_function
@@ -31,6 +32,7 @@ class Method:
     surface: SurfaceTreatment
     collision: Collision
     refinement: RefinementCriterion
+    regions: list[Region]
     constants: OperatorConstants
     gamma: float
     source_density: str
@@ -56,13 +58,26 @@ def build_component(registry: Registry, slot: str, section, context: BuildContex
     return cls(params, context)
 
 
+def resolve_intervals(section) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(coarse, fine) volume intervals in units of l0^2, from the LP where ``auto``."""
+    from mpsframe.intervals import solve_intervals
+
+    lp = solve_intervals(section.eq23)
+    coarse = lp.coarse if section.coarse == "auto" else tuple(section.coarse)
+    fine = lp.fine if section.fine == "auto" else tuple(section.fine)
+    return coarse, fine
+
+
 def build_context(config) -> BuildContext:
+    coarse, fine = resolve_intervals(config.intervals)
     return BuildContext(
         l0=config.scene.l0,
         rho=config.fluid.rho,
         nu=config.fluid.nu,
         gravity=(0.0, -config.fluid.g),
         seed=config.seed,
+        coarse_interval=coarse,
+        fine_interval=fine,
     )
 
 
@@ -94,8 +109,10 @@ def build_method(config, registry: Registry | None = None) -> Method:
     constants = operator_constants(
         parts["kernel"], parts["gradient"], parts["laplacian"], ctx.l0, m.normalisation, ctx.dim
     )
+    regions = [build_component(registry, "region", r, ctx) for r in config.regions]
     return Method(
         **parts,
+        regions=regions,
         constants=constants,
         gamma=m.ppe.gamma,
         source_density=m.ppe.source_density,

@@ -25,7 +25,7 @@ from threadpoolctl import threadpool_limits
 from mpsframe.config import dump_config
 from mpsframe.diagnostics import DiagnosticsLog, dam_break_front
 from mpsframe.interfaces import SurfaceFlags
-from mpsframe.method import Method, build_method
+from mpsframe.method import Method, build_context, build_method
 from mpsframe.neighbors import NeighbourList
 from mpsframe.operators import (
     explicit_update,
@@ -39,6 +39,7 @@ from mpsframe.operators import (
 )
 from mpsframe.output.hdf5 import RunWriter
 from mpsframe.ppe import assemble_ppe
+from mpsframe.refinement import RefinementStats, SplitCoalesce
 from mpsframe.scene import build_scene
 from mpsframe.state import Kind
 from mpsframe.timestep import max_fluid_speed, stable_dt
@@ -84,6 +85,14 @@ class RunResult:
     time: float
     wall_time: float
     path: Path | None
+
+
+def count_distinct(values: np.ndarray, rel: float = 1e-6) -> int:
+    """Number of distinct values, two being equal within ``rel`` relative difference."""
+    if values.size == 0:
+        return 0
+    v = np.sort(values)
+    return int(1 + np.count_nonzero(np.diff(v) > rel * v[1:]))
 
 
 class PhaseClock:
@@ -158,6 +167,8 @@ class Simulation:
         self.last_solve = None
         self._structure_changed = True
         self.clock = PhaseClock()
+        self.refiner = self._build_refiner()
+        self.refinement_stats = RefinementStats()
 
     # --- public API ---------------------------------------------------------------------
 
@@ -215,10 +226,10 @@ class Simulation:
         """One fractional step, as in the paper's flowchart."""
         s, m, clock = self.state, self.method, self.clock
         rho = self.config.fluid.rho
-        self.work.ensure(s.capacity)
         dt = self._time_step()
         with clock("refinement"):
             self._refine()
+        self.work.ensure(s.capacity)
         with clock("neighbours"):
             self.neighbours.update(s)
         with clock("explicit"):
@@ -259,13 +270,13 @@ class Simulation:
         return dt
 
     def _refine(self) -> None:
-        """Split/coalesce cycle; the single-resolution default never runs it."""
-        if not self.method.refinement.active:
+        """Split/coalesce cycle (every five steps); the single-resolution default skips it."""
+        if self.refiner is None:
             return
-        raise RuntimeError(
-            f"refinement {self.method.refinement.name!r} is active, but this version has no "
-            "split/coalesce engine yet"
-        )
+        stats = self.refiner.advance(self.state, self.step_index, self.time, self.neighbours)
+        if stats.changed:
+            self._structure_changed = True
+        self.refinement_stats = stats
 
     def _number_density(self, out: np.ndarray) -> None:
         s, k = self.state, self.method.kernel
@@ -444,6 +455,8 @@ class Simulation:
             n_negative_pressure=n_negative,
             nearest_fluid_pair=nearest,
         )
+        if self.refiner is not None:
+            row.update(self._refinement_row())
         if cfg.diagnostics.dam_break:
             front, height = dam_break_front(
                 s, w.close_count, cfg.scene.l0, cfg.diagnostics.front_neighbours
@@ -452,6 +465,25 @@ class Simulation:
             row["column_height"] = height
         self.log.record(**row)
         self._last_row = row
+
+    def _refinement_row(self) -> dict:
+        """Split/coalesce counters, diameter counts, angular momentum (variable-size runs)."""
+        s, stats = self.state, self.refinement_stats
+        n = s.n
+        fluid = s.kind[:n] == Kind.FLUID
+        diam = s.diameter[:n][fluid]
+        pos, vel = s.position[:n][fluid], s.velocity[:n][fluid]
+        mass = self.config.fluid.rho * s.volume[:n][fluid]
+        sd = self.refiner.signed_distances(pos)
+        near = (np.abs(sd) < 2.0 * self.method.kernel.h).any(axis=1) if sd.shape[1] else fluid[:0]
+        return dict(
+            n_split=stats.n_split,
+            n_merge=stats.n_merge,
+            n_split_waits=stats.n_split_waits,
+            n_diameters=count_distinct(diam),
+            n_diameters_interface=count_distinct(diam[near]) if sd.shape[1] else 0,
+            angular_momentum=float((mass * (pos[:, 0] * vel[:, 1] - pos[:, 1] * vel[:, 0])).sum()),
+        )
 
     @property
     def _penetration_box(self) -> np.ndarray:
@@ -486,6 +518,25 @@ class Simulation:
             )
 
     # --- plumbing -----------------------------------------------------------------------
+
+    def _build_refiner(self) -> SplitCoalesce | None:
+        criterion = self.method.refinement
+        if not criterion.active:
+            return None
+        p = criterion.params
+        v0 = self.config.scene.l0**2
+        lo, hi = build_context(self.config).coarse_interval
+        rng = np.random.default_rng(self.config.seed)
+        return SplitCoalesce(
+            criterion,
+            self.method.regions,
+            (lo * v0, hi * v0),
+            rng,
+            r_start=p.split_radius[0],
+            r_end=p.split_radius[1],
+            wall_factor=p.wall_distance,
+            reach=p.coalesce_reach,
+        )
 
     def _resolve_output(self, output: str | Path | None) -> Path:
         if output is not None:

@@ -1,11 +1,43 @@
-"""Refinement criteria.  ``none``: single resolution, the split/coalesce cycle never runs."""
+"""Entry criteria for the refinement regions (paper §4.1).
+
+``center_of_mass``: a particle belongs to a region when its centre is inside (VSP-MPS).
+``whole_particle``: it enters a region only when its whole disc (radius l/2) is inside and
+leaves only when its whole disc is outside; a particle straddling the boundary keeps its
+region, so freshly split daughters do not merge back (AVSP-MPS).
+``none``: single resolution.
+"""
 
 from __future__ import annotations
 
 import numpy as np
+from pydantic import Field
 
 from mpsframe import hookimpl
-from mpsframe.interfaces import RefinementCriterion
+from mpsframe.interfaces import Params, RefinementCriterion
+
+
+class CycleParams(Params):
+    """Parameters of the split/coalesce cycle shared by the criteria."""
+
+    split_radius: tuple[float, float] = Field(
+        (0.25, 0.38),
+        description="hexagon radius of the daughters at the first and fifth step, in units of "
+        "the mother's diameter (the notes: 0.25 -> 0.38 was the quietest)",
+    )
+    wall_distance: float = Field(
+        0.9, gt=0, description="a daughter closer to a solid than this x (l_d + l_s)/2 waits"
+    )
+    coalesce_reach: float = Field(
+        2.0, gt=0, description="a coalescing partner lies within this x (l_i + l_j)/2"
+    )
+
+
+def _first_member(member: np.ndarray) -> np.ndarray:
+    """Index of the first region claiming each particle, -1 if none."""
+    if member.shape[1] == 0:
+        return np.full(member.shape[0], -1, np.int16)
+    first = np.argmax(member, axis=1)
+    return np.where(member.any(axis=1), first, -1).astype(np.int16)
 
 
 class NoRefinement(RefinementCriterion):
@@ -18,11 +50,36 @@ class NoRefinement(RefinementCriterion):
     def active(self) -> bool:
         return False
 
-    def target_intervals(self, state, time):
-        v = state.volume[: state.n]
-        return np.column_stack([np.zeros_like(v), np.full_like(v, np.inf)])
+    def assign(self, signed_distance, diameter, current):
+        return np.full(diameter.shape[0], -1, np.int16)
+
+
+class CenterOfMass(RefinementCriterion):
+    """A particle is in a region when its centre is."""
+
+    name = "center_of_mass"
+    summary = "centre inside the region (VSP-MPS entry criterion)"
+    Params = CycleParams
+
+    def assign(self, signed_distance, diameter, current):
+        return _first_member(signed_distance < 0.0)
+
+
+class WholeParticle(RefinementCriterion):
+    """In a region only when the whole disc is inside; out only when it is wholly outside."""
+
+    name = "whole_particle"
+    summary = "whole disc inside/outside, straddlers keep their region (AVSP-MPS)"
+    Params = CycleParams
+
+    def assign(self, signed_distance, diameter, current):
+        half = 0.5 * diameter[:, None]
+        regions = np.arange(signed_distance.shape[1])[None, :]
+        straddling = np.abs(signed_distance) <= half
+        member = (signed_distance < -half) | (straddling & (current[:, None] == regions))
+        return _first_member(member)
 
 
 @hookimpl
 def mpsframe_register_components():
-    return [NoRefinement]
+    return [NoRefinement, CenterOfMass, WholeParticle]

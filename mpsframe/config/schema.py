@@ -118,6 +118,23 @@ class DiagnosticsSection(Section):
     front_neighbours: int = Field(3, ge=0, description="fluid neighbours a front particle needs")
 
 
+class IntervalsSection(Section):
+    """Volume intervals of the resolutions, in units of l0^2 (``auto``: the LP of eqs. 20-26)."""
+
+    coarse: Literal["auto"] | Interval = "auto"
+    fine: Literal["auto"] | Interval = "auto"
+    eq23: Literal["printed", "corrected"] = Field(
+        "printed",
+        description="eq. 23 as printed ((1+b)/7/7: the paper's point P) or as the "
+        "text reads ((1/7+b)/7)",
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _auto(cls, data):
+        return {} if data == "auto" else data
+
+
 class StabilitySection(Section):
     max_velocity: float = Field(50.0, gt=0, description="|u| above this stops the run (m/s)")
 
@@ -176,6 +193,15 @@ def config_model(registry: Registry | None = None) -> type[BaseModel]:
     fields["neighbours"] = (NeighbourSection, Field(default_factory=NeighbourSection))
     method = create_model("MethodSection", __base__=Section, **fields)
 
+    region_ann = _slot_annotation(registry, "region")
+    region_field = (
+        (list[region_ann], Field(default_factory=list))
+        if region_ann
+        else (
+            list[Annotated[dict, Field()]],
+            Field(default_factory=list, max_length=0, description="no region plugin installed"),
+        )
+    )
     body_ann = _slot_annotation(registry, "body")
     body_field = (
         (list[body_ann], Field(default_factory=list))
@@ -196,6 +222,8 @@ def config_model(registry: Registry | None = None) -> type[BaseModel]:
         fluid=(FluidSection, Field(default_factory=FluidSection)),
         method=(method, Field(default_factory=method)),
         bodies=body_field,
+        regions=region_field,
+        intervals=(IntervalsSection, Field(default_factory=IntervalsSection)),
         time=(TimeSection, ...),
         output=(OutputSection, Field(default_factory=OutputSection)),
         diagnostics=(DiagnosticsSection, Field(default_factory=DiagnosticsSection)),

@@ -7,7 +7,8 @@ Layout (``format_version`` 1)::
                       c_grad, c_lap, lambda_1, lambda_2, fluid_area
     /diagnostics/     equal-length resizable datasets, one row per step
     /frames/NNNNNN    attrs time, step; position (N,2), velocity (N,2), pressure,
-                      number_density, volume, diameter, kind (int8; attr kinds = JSON mapping), id
+                      number_density, volume, diameter, kind (int8; attr kinds = JSON mapping), id,
+                      status (split/coalesce step, 0 idle), region (-1 background)
 
 The file is flushed after every frame, so a killed or diverged run keeps what it wrote.
 """
