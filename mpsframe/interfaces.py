@@ -256,6 +256,26 @@ class Region(Component):
         """Move the region to ``time`` (static regions do nothing)."""
 
 
+class AntiClustering(Component):
+    """An extra number-density weight between overlapping fluid particles (paper eqs. 7-8).
+
+    ``pair_weight(r, l_i, l_j, V_j)`` is an ``@njit`` scalar function whose value is added to
+    n_i for every fluid neighbour j that is not i's coalescing partner.  ``active`` false skips
+    the pass.
+    """
+
+    slot = "anti_clustering"
+
+    @property
+    def active(self) -> bool:
+        return True
+
+    @property
+    @abstractmethod
+    def pair_weight(self) -> Any:
+        """``@njit`` ``(r, l_i, l_j, V_j) -> float`` (dimensionless number density)."""
+
+
 class MovingBody(Component):
     """A rigid body made of wall and dummy particles whose motion is prescribed."""
 
@@ -282,6 +302,7 @@ INTERFACES: dict[str, type[Component]] = {
         Collision,
         RefinementCriterion,
         Region,
+        AntiClustering,
         MovingBody,
     )
 }

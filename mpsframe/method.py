@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from mpsframe.config.schema import METHOD_SLOTS
 from mpsframe.interfaces import (
+    AntiClustering,
     BuildContext,
     Collision,
     Component,
@@ -32,6 +34,7 @@ class Method:
     surface: SurfaceTreatment
     collision: Collision
     refinement: RefinementCriterion
+    anti_clustering: AntiClustering
     regions: list[Region]
     constants: OperatorConstants
     gamma: float
@@ -48,6 +51,7 @@ class Method:
             "surface": self.surface,
             "collision": self.collision,
             "refinement": self.refinement,
+            "anti_clustering": self.anti_clustering,
         }
 
 
@@ -87,16 +91,7 @@ def build_method(config, registry: Registry | None = None) -> Method:
     ctx = build_context(config)
     m = config.method
     parts = {
-        slot: build_component(registry, slot, getattr(m, slot), ctx)
-        for slot in (
-            "kernel",
-            "gradient",
-            "laplacian",
-            "pressure",
-            "surface",
-            "collision",
-            "refinement",
-        )
+        slot: build_component(registry, slot, getattr(m, slot), ctx) for slot in METHOD_SLOTS
     }
     # the loops receive these as arguments: give each a stable key for numba's disk cache
     for fn in (

@@ -58,19 +58,7 @@ def _candidate_bounds(kind, n, cell_start, cell_of, nx, ny, bounds):
 
 @njit(cache=True, parallel=True)
 def _gather_neighbours(
-    pos,
-    sorted_pos,
-    kind,
-    n,
-    cell_start,
-    order,
-    cell_of,
-    nx,
-    ny,
-    cutoff2,
-    offsets,
-    buffer,
-    counts,
+    pos, sorted_pos, kind, n, cell_start, order, cell_of, nx, ny, cutoff2, offsets, buffer, counts
 ):
     """One distance pass: each row's neighbours into its slot of ``buffer``."""
     for i in prange(n):

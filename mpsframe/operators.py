@@ -360,18 +360,26 @@ def fluid_summary(pos, vel, p, vol, kind, n, grad_solid, grad_surface, visc_soli
         gfy += v * grad_surface[i, 1]
         vsx += v * visc_solid[i, 0]
         vsy += v * visc_solid[i, 1]
-    return (
-        volume,
-        mx,
-        my,
-        ke,
-        np.sqrt(umax),
-        pmax,
-        pen,
-        gsx,
-        gsy,
-        gfx,
-        gfy,
-        vsx,
-        vsy,
-    )
+    return (volume, mx, my, ke, np.sqrt(umax), pmax, pen, gsx, gsy, gfx, gfy, vsx, vsy)
+
+
+@njit(cache=True, parallel=True)
+def add_anti_clustering(
+    pos, vol, diam, kind, partner_index, n, indptr, indices, pair_weight, factor, out
+):
+    """n_i += factor sum_j w_a(r, l_i, l_j, V_j) over fluid neighbours except the partner."""
+    for i in prange(n):
+        if kind[i] != FLUID:
+            continue
+        acc = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            if kind[j] != FLUID or j == partner_index[i]:
+                continue
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            lim = 0.5 * (diam[i] + diam[j])
+            if r2 < lim * lim:
+                acc += pair_weight(np.sqrt(r2), diam[i], diam[j], vol[j])
+        out[i] += factor * acc

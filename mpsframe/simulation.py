@@ -28,6 +28,7 @@ from mpsframe.interfaces import SurfaceFlags
 from mpsframe.method import Method, build_context, build_method
 from mpsframe.neighbors import NeighbourList
 from mpsframe.operators import (
+    add_anti_clustering,
     explicit_update,
     extrapolate_dummy_pressure,
     fluid_neighbourhood,
@@ -279,22 +280,20 @@ class Simulation:
         self.refinement_stats = stats
 
     def _number_density(self, out: np.ndarray) -> None:
-        s, k = self.state, self.method.kernel
+        """n = sum w V at the current positions (+ the anti-clustering weight if enabled)."""
+        s, k, ac = self.state, self.method.kernel, self.method.anti_clustering
         self_w = k.weight(0.0, k.h) if k.includes_self else 0.0
         nb = self.neighbours
         number_density(
-            s.position,
-            s.volume,
-            s.kind,
-            s.n,
-            nb.indptr,
-            nb.indices,
-            k.weight,
-            k.h,
-            k.support,
-            self_w,
-            out,
-        )
+            s.position, s.volume, s.kind, s.n, nb.indptr, nb.indices, k.weight, k.h, k.support,
+            self_w, out,
+        )  # fmt: skip
+        if ac.active:
+            partner = s.index_of(s.partner[: s.n])
+            add_anti_clustering(
+                s.position, s.volume, s.diameter, s.kind, partner, s.n, nb.indptr, nb.indices,
+                ac.pair_weight, ac.factor, out,
+            )  # fmt: skip
 
     def _predict(self, dt: float) -> None:
         """u* = u + dt (nu lap u + g), r* = r + dt u* for fluid particles."""

@@ -148,6 +148,7 @@ METHOD_SLOTS: dict[str, str] = {
     "surface": "nsd",
     "collision": "pairwise",
     "refinement": "none",
+    "anti_clustering": "none",
 }
 
 

@@ -37,7 +37,9 @@ class Run:
         self.path = Path(path)
         if not self.path.is_file():
             raise FileNotFoundError(f"no such run file: {self.path}")
-        self._file = h5py.File(self.path, "r")
+        # no file lock: a run can be inspected while it is still being written (the writer
+        # flushes after every frame, so what is read is complete up to the last frame)
+        self._file = h5py.File(self.path, "r", locking=False)
 
     def close(self) -> None:
         self._file.close()

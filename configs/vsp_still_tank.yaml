@@ -1,0 +1,19 @@
+# Still water (0.16 m x 0.08 m deep, coarse l0 = 5 mm) with a static fine patch in the middle:
+# the split patch must not make interior daughters "surface" particles or stir the water.
+name: vsp_still_tank
+scene:
+  l0: 0.005
+  tank: {width: 0.16, height: 0.12, closed_top: false}
+  fluid:
+    - {x: [0.0, 0.16], y: [0.0, 0.08]}
+fluid: {rho: 988.0, nu: 1.0e-6, g: 9.8}
+method:
+  refinement: {type: whole_particle}
+  surface: {type: nsd, threshold: 1.0e-2}
+intervals: auto
+regions:
+  - type: static
+    shape: {type: rectangle, x: [0.05, 0.11], y: [0.02, 0.06]}
+    volume: auto
+time: {end: 0.5, cfl: 0.2, dt_max: 1.0e-3}
+output: {frame_interval: 0.05}
