@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 from conftest import make_component
+from mpsframe_plugins.anti_clustering import overlap_weight
 
 from mpsframe.neighbors import NeighbourList
 from mpsframe.state import Kind, ParticleState
-from mpsframe_plugins.anti_clustering import overlap_weight
 
 
 def test_anti_clustering_weight_follows_eqs_7_and_8():
@@ -37,4 +37,5 @@ def test_collision_conserves_momentum_between_fluid_particles_and_reports_wall_i
     stats = collision.apply(state, nb, 1e-4, 1000.0)
     after = (mass[:, None] * state.velocity[: state.n][fluid]).sum(axis=0)
     assert stats.n_collisions > 0
-    np.testing.assert_allclose(after - before, stats.wall_impulse, atol=1e-12 * np.abs(before).sum())
+    tol = 1e-12 * np.abs(before).sum()
+    np.testing.assert_allclose(after - before, stats.wall_impulse, atol=tol)
