@@ -1,0 +1,43 @@
+"""The VSP dam break at a CI size (coarse l0 = 10 mm, fine 3.8 mm) to 1 s: stable, no wall
+penetration, volume exact and the momentum budget closed through every split and merge."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import CONFIGS
+
+import mpsframe
+
+G = 9.8
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("vsp") / "vsp.h5"
+    overrides = ["scene.l0=0.01", "time.end=1.0", "output.frame_interval=0.1"]
+    cfg = mpsframe.load_config(CONFIGS / "vsp_dam_break.yaml", overrides)
+    result = mpsframe.Simulation(cfg, output=out).run()
+    assert result.status == "completed", result.message
+    return mpsframe.open_run(out)
+
+
+def test_particles_split_and_merge(run):
+    d = run.diagnostics
+    assert d["n_split"].sum() > 20 and d["n_merge"].sum() > 20
+    assert d["n_fluid"].max() > 2 * d["n_fluid"][0]
+    assert d["n_diameters"].max() >= 2
+
+
+def test_no_wall_penetration(run):
+    assert run.diagnostics["wall_penetrations"].max() == 0
+
+
+def test_volume_is_exact_and_momentum_budget_closes_through_splits_and_merges(run):
+    d = run.diagnostics
+    v = d["fluid_volume"]
+    assert np.abs(v - v[0]).max() <= 1e-12 * v[0]
+    mass = run.config["fluid"]["rho"] * v
+    gravity = (d["dt"] * mass)[:, None] * np.array([0.0, -G])
+    predicted = d["momentum"][:-1] + (gravity + d["wall_impulse"] + d["surface_impulse"])[1:]
+    assert np.abs(predicted - d["momentum"][1:]).max() < 1e-11 * np.abs(d["momentum"]).max()
