@@ -54,7 +54,7 @@ def test_every_ppe_solve_reached_the_tolerance(run):
 
 
 def test_hdf5_layout_is_the_documented_contract(run):
-    with h5py.File(run.path) as f:
+    with h5py.File(run.path, locking=False) as f:
         for key in (
             "format_version",
             "mpsframe_version",

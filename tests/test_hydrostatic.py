@@ -37,8 +37,8 @@ def test_interior_pressure_is_hydrostatic_within_5_percent(run):
 
 
 def test_water_stays_still_and_level(run):
-    # measured at L/20: max |u| / sqrt(gH) up to 5 % near the surface corners
-    # (docs/validation.md); the goal of 2 % is not reached at this resolution
+    # measured at L/20: max |u| / sqrt(gH) up to 7.1 %, mostly at the surface corners; 4.7 %
+    # at L/40 (docs/validation.md): the goal of 2 % is not reached
     d = run.diagnostics
     assert d["max_velocity"].max() / np.sqrt(G * H) < 0.08
     first, last = run.frame(0), run.frame(-1)

@@ -1,0 +1,93 @@
+"""Slow validation runs at l0 = L/40 (docs/validation.md): deselected by default, `pytest -m slow`.
+
+The L/40 dam break to 1 s (~2 min) and the L/40 hydrostatic tank to 1 s (~10 s).  The bounds
+(front RMS <= 15 % raw and <= 4 % with a 0.2 shift in T, nearest fluid pair > 0.4 l0, interior
+pressure RMS <= 5 %) sit above the values measured in docs/validation.md.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import CONFIGS
+
+import mpsframe
+from mpsframe.reference import front_rms
+
+pytestmark = pytest.mark.slow
+
+L, G, RHO = 0.08, 9.8, 988.0
+L0 = 0.002  # both configs: L/40
+H_TANK = 0.08
+
+
+@pytest.fixture(scope="module")
+def dam_break(tmp_path_factory):
+    out = tmp_path_factory.mktemp("validation") / "dam_break_l40.h5"
+    config = mpsframe.load_config(CONFIGS / "dam_break.yaml")
+    result = mpsframe.Simulation(config, output=out).run()
+    run = mpsframe.open_run(out)
+    yield result, run
+    run.close()
+
+
+@pytest.fixture(scope="module")
+def hydrostatic(tmp_path_factory):
+    out = tmp_path_factory.mktemp("validation") / "hydrostatic_l40.h5"
+    config = mpsframe.load_config(CONFIGS / "hydrostatic.yaml")
+    result = mpsframe.Simulation(config, output=out).run()
+    run = mpsframe.open_run(out)
+    yield result, run
+    run.close()
+
+
+def test_dam_break_l40_completes_one_second(dam_break):
+    result, run = dam_break
+    assert result.status == "completed", result.message
+    assert run.status == "completed"
+    assert run.diagnostics["time"][-1] >= 1.0
+
+
+def test_dam_break_l40_has_no_wall_penetration_and_no_clustering(dam_break):
+    _, run = dam_break
+    d = run.diagnostics
+    assert d["wall_penetrations"].max() == 0
+    # measured minimum 0.444 l0 (docs/validation.md): collision holds pairs near 0.5 l0
+    assert d["nearest_fluid_pair"].min() > 0.4 * L0
+
+
+def test_dam_break_l40_fluid_volume_is_exactly_constant(dam_break):
+    _, run = dam_break
+    assert np.ptp(run.diagnostics["fluid_volume"]) == 0.0
+
+
+def test_dam_break_l40_front_against_martin_moyce(dam_break):
+    _, run = dam_break
+    d = run.diagnostics
+    # measured 13.0 % raw and 3.7 % shifted (docs/validation.md): the shifted bound is tight
+    raw = front_rms(d["time"], d["front_position"], L, G)
+    shifted = front_rms(d["time"], d["front_position"], L, G, shift=0.2)
+    assert raw <= 0.15, raw
+    assert shifted <= 0.04, shifted
+
+
+def _interior(frame, l0: float, width: float):
+    """Fluid particles more than 2h = 4.2 l0 from the walls and from the free surface."""
+    pos, fluid = frame["position"], frame.mask("fluid")
+    top = pos[fluid, 1].max() + l0 / 2
+    margin = 2 * 2.1 * l0
+    x, y = pos[:, 0], pos[:, 1]
+    keep = fluid & (x > margin) & (x < width - margin) & (y > margin) & (y < top - margin)
+    return keep
+
+
+def test_hydrostatic_l40_interior_pressure_within_5_percent(hydrostatic):
+    result, run = hydrostatic
+    assert result.status == "completed", result.message
+    last = run.frame(-1)
+    keep = _interior(last, L0, 0.08)
+    assert keep.sum() > 100
+    # measured 1.64 % (docs/validation.md): a bias, P = 0 sits ~0.65 l0 above the surface
+    y = last["position"][keep, 1]
+    err = (last["pressure"][keep] - RHO * G * (H_TANK - y)) / (RHO * G * H_TANK)
+    assert np.sqrt(np.mean(err**2)) <= 0.05
