@@ -6,6 +6,7 @@ Exit codes: 0 success, 2 bad input (config, files), 3 the run diverged.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import sys
 
@@ -132,6 +133,101 @@ def cmd_schema(args) -> int:
     return EXIT_OK
 
 
+def _output_command(fn):
+    """Report an output command's bad input (missing or foreign file, bad option) in one line."""
+
+    @functools.wraps(fn)
+    def run(args) -> int:
+        from mpsframe.output.summary import OutputError
+
+        try:
+            return fn(args)
+        except (OutputError, OSError) as exc:
+            raise InputError(str(exc).splitlines()[0] if str(exc) else repr(exc)) from None
+
+    return run
+
+
+@_output_command
+def cmd_plot(args) -> int:
+    from mpsframe.plots import plot_file
+
+    print(f"wrote {plot_file(args.run, args.kind, args.output, args.time, args.color)}")
+    return EXIT_OK
+
+
+@_output_command
+def cmd_compare(args) -> int:
+    from mpsframe.plots import compare_file
+
+    print(f"wrote {compare_file(args.runs, args.output)}")
+    return EXIT_OK
+
+
+@_output_command
+def cmd_animate(args) -> int:
+    from mpsframe.plots import animate_file
+
+    print(f"wrote {animate_file(args.run, args.output, args.color, args.fps)}")
+    return EXIT_OK
+
+
+@_output_command
+def cmd_info(args) -> int:
+    from mpsframe.output.summary import describe, format_rows, open_checked
+
+    with open_checked(args.run) as run:
+        print(format_rows(describe(run)))
+    return EXIT_OK
+
+
+@_output_command
+def cmd_export(args) -> int:
+    from mpsframe.output.summary import open_checked
+    from mpsframe.output.vtk import export_vtk
+    from mpsframe.output.xdmf import write_xdmf
+
+    if not (args.vtk or args.xdmf):
+        raise InputError("nothing to export: give --vtk DIR and/or --xdmf")
+    with open_checked(args.run) as run:
+        if args.vtk:
+            paths = export_vtk(run, args.vtk)
+            print(f"wrote {len(paths) - 1} .vtu files and {paths[-1]}")
+    if args.xdmf:
+        print(f"wrote {write_xdmf(args.run)}")
+    return EXIT_OK
+
+
+def _add_output_commands(sub) -> None:
+    """plot, compare, animate, info, export: reading a run file."""
+    colors = "pressure, diameter or velocity (default: pressure)"
+    p = sub.add_parser("plot", help="draw a figure of a run (front, diagnostics, snapshot)")
+    p.add_argument("run", help="run file (HDF5)")
+    p.add_argument("kind", help="front, diagnostics or snapshot")
+    p.add_argument("--time", type=float, help="snapshot time (s; default: the last frame)")
+    p.add_argument("--color", default="pressure", help=f"snapshot colour: {colors}")
+    p.add_argument("-o", "--output", help="PNG or SVG file (default: RUN_KIND.png)")
+    p.set_defaults(func=cmd_plot)
+    p = sub.add_parser("compare", help="particle count, wall time and front of several runs")
+    p.add_argument("runs", nargs="+", help="run files (HDF5)")
+    p.add_argument("-o", "--output", help="PNG or SVG file (default: RUN1_compare.png)")
+    p.set_defaults(func=cmd_compare)
+    p = sub.add_parser("animate", help="every frame as a GIF or MP4 (MP4 needs ffmpeg)")
+    p.add_argument("run", help="run file (HDF5)")
+    p.add_argument("-o", "--output", help=".gif or .mp4 file (default: RUN.gif)")
+    p.add_argument("--color", default="pressure", help=f"particle colour: {colors}")
+    p.add_argument("--fps", type=int, default=10, help="frames per second (default: 10)")
+    p.set_defaults(func=cmd_animate)
+    p = sub.add_parser("info", help="summary of a run file")
+    p.add_argument("run", help="run file (HDF5)")
+    p.set_defaults(func=cmd_info)
+    p = sub.add_parser("export", help="write a run for other tools (VTK, XDMF)")
+    p.add_argument("run", help="run file (HDF5)")
+    p.add_argument("--vtk", metavar="DIR", help="one .vtu per frame and a .pvd collection")
+    p.add_argument("--xdmf", action="store_true", help="(re)write the RUN.xdmf sidecar")
+    p.set_defaults(func=cmd_export)
+
+
 def build_parser() -> argparse.ArgumentParser:
     from mpsframe import __version__
 
@@ -175,6 +271,7 @@ def build_parser() -> argparse.ArgumentParser:
     iv.add_argument("--weight-b", type=float, default=1.0, help="weight of b in the objective")
     iv.add_argument("--plot", metavar="FILE", help="draw the feasible region (PNG or SVG)")
     iv.set_defaults(func=cmd_intervals)
+    _add_output_commands(sub)
     return parser
 
 

@@ -39,6 +39,7 @@ from mpsframe.operators import (
     viscous_acceleration,
 )
 from mpsframe.output.hdf5 import RunWriter
+from mpsframe.output.xdmf import write_xdmf
 from mpsframe.ppe import assemble_ppe
 from mpsframe.refinement import RefinementStats, SplitCoalesce
 from mpsframe.scene import build_scene
@@ -188,7 +189,11 @@ class Simulation:
         status, message = "completed", ""
         try:
             frames.due(self)
+            if self.step_index == 0:  # the first frame shows the initial number density
+                self.neighbours.update(self.state)
+                self._number_density(self.state.number_density)
             writer.write_frame(self.state, self.time, self.step_index, cfg.output.include_dummies)
+            write_xdmf(writer.path, writer.file)
             while self.time < cfg.time.end - 1e-12:
                 t0 = _time.perf_counter()
                 self.step()
@@ -202,6 +207,7 @@ class Simulation:
                     writer.write_frame(
                         self.state, self.time, self.step_index, cfg.output.include_dummies
                     )
+                    write_xdmf(writer.path, writer.file)
                 if bar is not None and self.step_index % 10 == 0:
                     self._update_bar(bar)
         except Diverged as exc:
@@ -218,6 +224,7 @@ class Simulation:
             writer.file.attrs["wall_time"] = wall
             writer.file.attrs["phase_times"] = json.dumps(self.clock.totals)
             writer.close()
+            write_xdmf(writer.path)
             if bar is not None:
                 self._update_bar(bar)
                 bar.close()
@@ -360,8 +367,9 @@ class Simulation:
         p = s.pressure
         p[: s.n] = 0.0
         p[system.particle_of] = result.x
-        raw_min = float(result.x.min()) if result.x.size else 0.0
-        n_negative = int((result.x < 0).sum())
+        fluid_x = result.x[s.kind[system.particle_of] == Kind.FLUID]
+        raw_min = float(fluid_x.min()) if fluid_x.size else 0.0
+        n_negative = int((fluid_x < 0).sum())
         if m.clamp_negative_pressure:
             np.maximum(p[: s.n], 0.0, out=p[: s.n])
         extrapolate_dummy_pressure(

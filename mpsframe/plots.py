@@ -1,0 +1,383 @@
+"""Figures of a run, read through :func:`mpsframe.open_run`: front, diagnostics, snapshot, compare.
+
+Every function draws on a matplotlib :class:`~matplotlib.figure.Figure` with an Agg canvas of
+its own (pyplot and the global backend are left alone), so they work headless and in scripts::
+
+    from mpsframe import open_run, plots
+
+    with open_run("runs/dam_break.h5") as run:
+        plots.save(plots.front(run), "front.png")
+
+The ``*_file`` functions are what the command line calls: they check the input, open the run,
+draw and save, and raise :class:`~mpsframe.output.summary.OutputError` with a one-line message
+on bad input.
+"""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import EllipseCollection
+from matplotlib.colors import Normalize
+from matplotlib.figure import Figure
+
+from mpsframe.output.reader import Frame, Run
+from mpsframe.output.summary import OutputError, column_scale, open_checked
+from mpsframe.reference import front_curve, martin_moyce_front, martin_moyce_residual_height
+
+KINDS = ("front", "diagnostics", "snapshot")
+COLORS = {"pressure": "p (Pa)", "diameter": "diameter (m)", "velocity": "|u| (m/s)"}
+FORMATS = (".png", ".svg")
+WALL_GREY, DUMMY_GREY = "0.55", "0.82"
+
+
+# --- figures --------------------------------------------------------------------------------
+
+
+def new_figure(nrows: int = 1, ncols: int = 1, size=(6.4, 4.8)):
+    """A figure on its own Agg canvas and its axes array."""
+    fig = Figure(figsize=size, layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(nrows, ncols, squeeze=False)
+    return fig, axes
+
+
+def label_of(run: Run) -> str:
+    """A run's legend label: its file stem, with the config name when that differs."""
+    name = str(run.attrs.get("name") or "")
+    stem = run.path.stem
+    return stem if not name or name == stem else f"{stem} ({name})"
+
+
+def front(run: Run, ax=None) -> Figure:
+    """Front Z = x/L against T = t sqrt(2g/L), and residual height H = h/(2L) against
+    tau = t sqrt(g/L), with Martin & Moyce (1952).  ``ax``: a pair of axes, or None."""
+    diag = run.diagnostics
+    if "front_position" not in diag:
+        raise OutputError(
+            f"{run.path} has no front_position diagnostic (run it with diagnostics.dam_break: true)"
+        )
+    width, g = column_scale(run)
+    fig, (ax_front, ax_height) = _axes(ax, 1, 2, (10.0, 4.2))
+    t = diag["time"]
+    mm = martin_moyce_front()
+    ax_front.plot(mm[:, 0], mm[:, 1], "o", mfc="none", color="k", label="Martin & Moyce (1952)")
+    T, Z = front_curve(t, diag["front_position"], width, g)
+    ax_front.plot(T, Z, "-", label=label_of(run))
+    ax_front.set(xlabel=r"$T = t\sqrt{2g/L}$", ylabel=r"$Z = x/L$", title="surge front")
+    mh = martin_moyce_residual_height()
+    ax_height.plot(mh[:, 0], mh[:, 1], "o", mfc="none", color="k", label="Martin & Moyce (1952)")
+    if "column_height" in diag:
+        tau = t * np.sqrt(g / width)
+        ax_height.plot(tau, diag["column_height"] / (2 * width), "-", label=label_of(run))
+    ax_height.set(xlabel=r"$\tau = t\sqrt{g/L}$", ylabel=r"$H = h/(2L)$", title="residual column")
+    for a in (ax_front, ax_height):
+        a.grid(alpha=0.3)
+        a.legend()
+    fig.suptitle(f"{label_of(run)}: dam break, L = {width:g} m")
+    return fig
+
+
+def diagnostics(run: Run, ax=None) -> Figure:
+    """Particle count, dt, PPE iterations, fluid volume drift, momentum, kinetic energy."""
+    diag = _diagnostics(run)
+    fig, axes = _axes(ax, 3, 2, (10.0, 8.5))
+    a = list(np.ravel(axes))
+    t = diag["time"]
+    a[0].plot(t, diag["n_particles"], label="all")
+    if "n_fluid" in diag:
+        a[0].plot(t, diag["n_fluid"], label="fluid")
+        a[0].legend()
+    a[0].set(ylabel="particles")
+    a[1].semilogy(t, diag["dt"])
+    a[1].set(ylabel="dt (s)")
+    a[2].plot(t, diag["ppe_iterations"])
+    a[2].set(ylabel="PPE iterations")
+    volume = diag["fluid_volume"]
+    v0 = float(run.attrs.get("fluid_area") or volume[0])
+    a[3].plot(t, (volume - v0) / v0)
+    a[3].set(ylabel="fluid volume drift (V - V0)/V0")
+    momentum = diag["momentum"]
+    a[4].plot(t, momentum[:, 0], label="x")
+    a[4].plot(t, momentum[:, 1], label="y")
+    a[4].legend()
+    a[4].set(ylabel="momentum (kg m/s per m)")
+    a[5].plot(t, diag["kinetic_energy"])
+    a[5].set(ylabel="kinetic energy (J per m)")
+    for axis in a:
+        axis.grid(alpha=0.3)
+        axis.set_xlabel("t (s)")
+    fig.suptitle(f"{label_of(run)}: diagnostics ({run.status})")
+    return fig
+
+
+def snapshot(run: Run, time: float | None = None, color: str = "pressure", ax=None) -> Figure:
+    """The frame nearest ``time`` (default: the last), particles to scale, fluid coloured."""
+    color = check_color(color)
+    frame = frame_near(run, time)
+    fig, axes = _axes(ax, 1, 1, (8.0, 5.0))
+    axis = axes[0]
+    mappable = draw_particles(axis, frame, color)
+    fig.colorbar(mappable, ax=axis, label=COLORS[color], shrink=0.8)
+    axis.set_title(f"{label_of(run)}: t = {frame.time:.4g} s (step {frame.step})")
+    return fig
+
+
+def compare(runs: Sequence[Run], ax=None) -> Figure:
+    """Particle count, cumulative wall time and (when recorded) the front of several runs."""
+    with_front = [r for r in runs if "front_position" in r.diagnostics]
+    panels = 3 if with_front else 2
+    fig, axes = _axes(ax, 1, panels, (5.0 * panels, 4.2))
+    a = list(np.ravel(axes))
+    for run in runs:
+        diag = _diagnostics(run)
+        a[0].plot(diag["time"], diag["n_particles"], label=label_of(run))
+        a[1].plot(diag["time"], diag["wall_time"], label=label_of(run))
+    a[0].set(xlabel="t (s)", ylabel="particles", title="particle count")
+    a[1].set(xlabel="t (s)", ylabel="wall time (s)", title="cumulative wall time")
+    if with_front:
+        mm = martin_moyce_front()
+        a[2].plot(mm[:, 0], mm[:, 1], "o", mfc="none", color="k", label="Martin & Moyce (1952)")
+        for run in with_front:
+            width, g = column_scale(run)
+            diag = run.diagnostics
+            T, Z = front_curve(diag["time"], diag["front_position"], width, g)
+            a[2].plot(T, Z, label=label_of(run))
+        a[2].set(xlabel=r"$T = t\sqrt{2g/L}$", ylabel=r"$Z = x/L$", title="surge front")
+    for axis in a:
+        axis.grid(alpha=0.3)
+        axis.legend()
+    return fig
+
+
+def draw_particles(ax, frame: Frame, color: str, norm: Normalize | None = None, cmap="viridis"):
+    """Fluid coloured by ``color`` (circles of the particle diameter), walls grey, dummies
+    light grey when the frame holds them; equal aspect.  Returns the fluid collection."""
+    pos, diam = frame["position"], frame["diameter"]
+    for kind, grey in (("dummy", DUMMY_GREY), ("wall", WALL_GREY)):
+        if kind in frame.kinds and frame.mask(kind).any():
+            m = frame.mask(kind)
+            ax.add_collection(_circles(ax, pos[m], diam[m], facecolors=grey, edgecolors="none"))
+    fluid = frame.mask("fluid")
+    values = color_values(frame, color)[fluid]
+    if norm is None:
+        norm = Normalize(*_limits(values))
+    coll = _circles(ax, pos[fluid], diam[fluid], cmap=cmap, norm=norm, edgecolors="none")
+    coll.set_array(values)
+    ax.add_collection(coll)
+    if len(pos):
+        pad = float(diam.max())
+        ax.set_xlim(pos[:, 0].min() - pad, pos[:, 0].max() + pad)
+        ax.set_ylim(pos[:, 1].min() - pad, pos[:, 1].max() + pad)
+    ax.set_aspect("equal")
+    ax.set(xlabel="x (m)", ylabel="y (m)")
+    return coll
+
+
+def color_values(frame: Frame, color: str) -> np.ndarray:
+    if color == "velocity":
+        return np.hypot(frame["velocity"][:, 0], frame["velocity"][:, 1])
+    return np.asarray(frame[color], dtype=float)
+
+
+def save(fig: Figure, path: str | Path) -> Path:
+    """Save as PNG or SVG (by extension), creating the folder."""
+    path = Path(path)
+    check_format(path, FORMATS)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=150)
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {exc.strerror or exc}") from None
+    return path
+
+
+# --- animation ------------------------------------------------------------------------------
+
+
+def animate(run: Run, path: str | Path, color: str = "pressure", fps: int = 10) -> Path:
+    """Every frame as an animation: ``.gif`` (Pillow) or ``.mp4`` (needs ffmpeg)."""
+    from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter
+
+    path = Path(path)
+    check_movie(path, fps)
+    writer = PillowWriter(fps=fps) if path.suffix.lower() == ".gif" else FFMpegWriter(fps=fps)
+    color = check_color(color)
+    if len(run) == 0:
+        raise OutputError(f"{run.path} has no frames")
+    lo, hi = np.inf, -np.inf
+    for frame in run:
+        v = color_values(frame, color)[frame.mask("fluid")]
+        if v.size:
+            lo, hi = min(lo, float(v.min())), max(hi, float(v.max()))
+    norm = Normalize(*_limits(np.array([lo, hi]) if np.isfinite(lo) else np.zeros(1)))
+    fig, axes = new_figure(1, 1, (8.0, 5.0))
+    axis = axes[0, 0]
+    first = run.frame(0)
+    fig.colorbar(draw_particles(axis, first, color, norm), ax=axis, label=COLORS[color])
+    limits = _run_limits(run)
+
+    def show(index: int):
+        frame = run.frame(index)
+        for coll in list(axis.collections):
+            coll.remove()
+        draw_particles(axis, frame, color, norm)
+        axis.set_xlim(*limits[0])
+        axis.set_ylim(*limits[1])
+        axis.set_title(f"{label_of(run)}: t = {frame.time:.4g} s")
+        return axis.collections
+
+    movie = FuncAnimation(fig, show, frames=len(run), blit=False, repeat=False)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    movie.save(path, writer=writer, dpi=100)
+    return path
+
+
+def check_movie(path: Path, fps: int) -> None:
+    """A .gif, or an .mp4 with ffmpeg installed; a positive frame rate."""
+    check_format(path, (".gif", ".mp4"))
+    if fps <= 0:
+        raise OutputError(f"--fps must be positive, not {fps}")
+    if path.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
+        raise OutputError(
+            f"writing {path.name} needs ffmpeg, which is not installed; write a .gif instead"
+        )
+
+
+def _run_limits(run: Run) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Axis limits holding every frame (the tank does not move, the splash does)."""
+    lo, hi = np.full(2, np.inf), np.full(2, -np.inf)
+    for frame in run:
+        pos, diam = frame["position"], frame["diameter"]
+        if len(pos):
+            pad = float(diam.max())
+            lo = np.minimum(lo, pos.min(axis=0) - pad)
+            hi = np.maximum(hi, pos.max(axis=0) + pad)
+    return (float(lo[0]), float(hi[0])), (float(lo[1]), float(hi[1]))
+
+
+# --- what the command line calls -------------------------------------------------------------
+
+
+def plot_file(
+    run_path: str | Path,
+    kind: str,
+    output: str | Path | None = None,
+    time: float | None = None,
+    color: str = "pressure",
+) -> Path:
+    """``mpsframe plot``: one figure of one run, saved to ``output`` (default RUN_KIND.png)."""
+    if kind not in KINDS:
+        raise OutputError(f"unknown plot kind {kind!r} (choose {', '.join(KINDS)})")
+    check_color(color)
+    out = Path(output) if output else Path(run_path).with_name(f"{Path(run_path).stem}_{kind}.png")
+    check_format(out, FORMATS)
+    with open_checked(run_path) as run:
+        if kind == "front":
+            fig = front(run)
+        elif kind == "diagnostics":
+            fig = diagnostics(run)
+        else:
+            fig = snapshot(run, time, color)
+        return save(fig, out)
+
+
+def compare_file(run_paths: Sequence[str | Path], output: str | Path | None = None) -> Path:
+    """``mpsframe compare``: the curves of several runs on one figure."""
+    first = Path(run_paths[0])
+    out = Path(output) if output else first.with_name(f"{first.stem}_compare.png")
+    check_format(out, FORMATS)
+    runs = []
+    try:
+        for p in run_paths:
+            runs.append(open_checked(p))
+        return save(compare(runs), out)
+    finally:
+        for run in runs:
+            run.close()
+
+
+def animate_file(
+    run_path: str | Path, output: str | Path | None = None, color: str = "pressure", fps: int = 10
+) -> Path:
+    """``mpsframe animate``: every frame to a GIF or MP4 (default RUN.gif)."""
+    out = Path(output) if output else Path(run_path).with_suffix(".gif")
+    check_movie(out, fps)  # before reading any frame
+    with open_checked(run_path) as run:
+        return animate(run, out, color, fps)
+
+
+# --- checks and helpers ---------------------------------------------------------------------
+
+
+def check_color(color: str) -> str:
+    if color not in COLORS:
+        raise OutputError(f"unknown --color {color!r} (choose {', '.join(COLORS)})")
+    return color
+
+
+def check_format(path: Path, formats: Sequence[str]) -> None:
+    if Path(path).suffix.lower() not in formats:
+        raise OutputError(
+            f"cannot write {path}: unsupported format (use {' or '.join(formats)})"
+        )
+
+
+def frame_near(run: Run, time: float | None) -> Frame:
+    """The frame nearest ``time`` (the last if None); a time outside the run is an error."""
+    times = run.times
+    if len(times) == 0:
+        raise OutputError(f"{run.path} has no frames")
+    if time is None:
+        return run.frame(len(times) - 1)
+    tol = 1e-9 * max(1.0, abs(float(times[-1])))
+    if not (times[0] - tol <= time <= times[-1] + tol):
+        raise OutputError(
+            f"time {time:g} s is outside the run's frames ({times[0]:.4g} to {times[-1]:.4g} s)"
+        )
+    return run.frame_at(time)
+
+
+def _diagnostics(run: Run) -> dict[str, np.ndarray]:
+    diag = run.diagnostics
+    if "time" not in diag or diag["time"].size == 0:
+        raise OutputError(f"{run.path} has no diagnostics (no step was completed)")
+    return diag
+
+
+def _axes(ax, nrows: int, ncols: int, size):
+    """(figure, axes) from the given axes (any nesting), or a new figure."""
+    if ax is None:
+        fig, axes = new_figure(nrows, ncols, size)
+        return fig, list(axes.ravel())
+    flat = list(np.ravel(np.asarray(ax, dtype=object)))
+    if len(flat) != nrows * ncols:
+        raise ValueError(f"need {nrows * ncols} axes, got {len(flat)}")
+    return flat[0].figure, flat
+
+
+def _circles(ax, centres: np.ndarray, diameters: np.ndarray, **kwargs) -> EllipseCollection:
+    """Circles with diameters in data units (equal aspect keeps them round)."""
+    return EllipseCollection(
+        diameters,
+        diameters,
+        np.zeros(len(diameters)),
+        units="xy",
+        offsets=centres,
+        offset_transform=ax.transData,
+        **kwargs,
+    )
+
+
+def _limits(values: np.ndarray) -> tuple[float, float]:
+    if values.size == 0:
+        return 0.0, 1.0
+    lo, hi = float(values.min()), float(values.max())
+    if hi <= lo:  # a constant field (e.g. one diameter): a visible, centred range
+        pad = abs(lo) * 0.05 or 1.0
+        return lo - pad, hi + pad
+    return lo, hi
