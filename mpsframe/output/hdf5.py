@@ -35,6 +35,8 @@ FRAME_FIELDS = (
     "diameter",
     "kind",
     "id",
+    "status",
+    "region",
 )
 
 
