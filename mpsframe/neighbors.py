@@ -58,13 +58,11 @@ def _candidate_bounds(kind, n, cell_start, cell_of, nx, ny, bounds):
 
 @njit(cache=True, parallel=True)
 def _gather_neighbours(
-    pos, sorted_pos, kind, n, cell_start, order, cell_of, nx, ny, cutoff2, offsets, buffer, counts
+    pos, sorted_pos, rows, cell_start, order, cell_of, nx, ny, cutoff2, offsets, buffer, counts
 ):
     """One distance pass: each row's neighbours into its slot of ``buffer``."""
-    for i in prange(n):
-        if kind[i] == _DUMMY:
-            counts[i] = 0
-            continue
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         c = cell_of[i]
         cx = c % nx
         cy = c // nx
@@ -107,7 +105,7 @@ def max_displacement(pos, ref, n):
 
 
 def build_csr(
-    pos: np.ndarray, kind: np.ndarray, n: int, cutoff: float
+    pos: np.ndarray, kind: np.ndarray, n: int, cutoff: float, rows: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """CSR (indptr, indices) of all pairs closer than ``cutoff``; dummy rows are empty."""
     if n == 0:
@@ -124,13 +122,14 @@ def build_csr(
     offsets = np.zeros(n + 1, np.int64)
     np.cumsum(bounds, out=offsets[1:])
     buffer = np.empty(offsets[-1], np.int32)
-    counts = np.empty(n, np.int64)
+    counts = np.zeros(n, np.int64)
     sorted_pos = pos[order]
+    if rows is None:
+        rows = np.flatnonzero(kind[:n] != _DUMMY)
     _gather_neighbours(
         pos,
         sorted_pos,
-        kind,
-        n,
+        rows,
         cell_start,
         order,
         cell_of,
@@ -161,6 +160,11 @@ class NeighbourList:
         self._reference = np.zeros((0, 2))
         self._n = -1
         self.builds = 0
+        #: rows of the list: every non-dummy particle, and the fluid ones.  Parallel loops run
+        #: over these (not over 0..n), so each thread gets an equal share of the real work
+        #: instead of one thread getting all the empty dummy rows.
+        self.rows = np.zeros(0, np.int64)
+        self.fluid_rows = np.zeros(0, np.int64)
 
     def invalidate(self) -> None:
         """Force a rebuild at the next :meth:`update` (the particle set changed)."""
@@ -175,8 +179,11 @@ class NeighbourList:
         """Rebuild if needed; returns whether it did."""
         if not self.needs_rebuild(state):
             return False
+        kind = state.kind[: state.n]
+        self.rows = np.flatnonzero(kind != Kind.DUMMY)
+        self.fluid_rows = np.flatnonzero(kind == Kind.FLUID)
         self.indptr, self.indices = build_csr(
-            state.position, state.kind, state.n, self.cutoff + self.skin
+            state.position, state.kind, state.n, self.cutoff + self.skin, self.rows
         )
         self._reference = state.position[: state.n].copy()
         self._n = state.n

@@ -22,13 +22,11 @@ _COINCIDENT2 = 1e-30
 
 
 @njit(cache=True, parallel=True)
-def number_density(pos, vol, kind, n, indptr, indices, kernel, h, support, self_weight, out):
+def number_density(pos, vol, kind, rows, indptr, indices, kernel, h, support, self_weight, out):
     """n_i = sum_j w_ij V_j (+ w(0) V_i when the kernel includes the self term), non-dummies."""
     s2 = support * support
-    for i in prange(n):
-        if kind[i] == DUMMY:
-            out[i] = 0.0
-            continue
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         acc = self_weight * vol[i]
         for k in range(indptr[i], indptr[i + 1]):
             j = indices[k]
@@ -46,7 +44,7 @@ def viscous_acceleration(
     vel,
     vol,
     kind,
-    n,
+    rows,
     indptr,
     indices,
     kernel,
@@ -60,7 +58,8 @@ def viscous_acceleration(
 ):
     """nu lap(u)_i for fluid particles; ``out_solid`` holds the part due to solid neighbours."""
     s2 = support * support
-    for i in prange(n):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         out[i, 0] = 0.0
         out[i, 1] = 0.0
         out_solid[i, 0] = 0.0
@@ -100,7 +99,7 @@ def pressure_gradient(
     p,
     vol,
     kind,
-    n,
+    rows,
     indptr,
     indices,
     kernel,
@@ -123,7 +122,8 @@ def pressure_gradient(
     sum_i V_i grad_i when the model is antisymmetric (eq. 9).
     """
     s2 = support * support
-    for i in prange(n):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         out[i, 0] = 0.0
         out[i, 1] = 0.0
         out_solid[i, 0] = 0.0
@@ -179,7 +179,7 @@ def gradient_of_scalar(
     phi,
     vol,
     kind,
-    n,
+    rows,
     indptr,
     indices,
     kernel,
@@ -193,7 +193,8 @@ def gradient_of_scalar(
 ):
     """grad phi_i for every non-dummy particle (no surface term): for operator tests."""
     s2 = support * support
-    for i in prange(n):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         out[i, 0] = 0.0
         out[i, 1] = 0.0
         if kind[i] == DUMMY:
@@ -226,11 +227,12 @@ def gradient_of_scalar(
 
 @njit(cache=True, parallel=True)
 def laplacian_of_scalar(
-    pos, phi, vol, kind, n, indptr, indices, kernel, h, support, pair_weight, c_lap, out
+    pos, phi, vol, kind, rows, indptr, indices, kernel, h, support, pair_weight, c_lap, out
 ):
     """lap phi_i for every non-dummy particle: for operator tests."""
     s2 = support * support
-    for i in prange(n):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         out[i] = 0.0
         if kind[i] == DUMMY:
             continue
@@ -292,14 +294,12 @@ def pressure_update(pos, vel, grad, kind, n, rho, dt):
 
 
 @njit(cache=True, parallel=True)
-def fluid_neighbourhood(pos, kind, n, indptr, indices, radius, close_count):
+def fluid_neighbourhood(pos, kind, rows, indptr, indices, radius, close_count):
     """Per fluid particle: fluid neighbours within ``radius``; returns the nearest fluid pair."""
     r2max = radius * radius
-    best = np.full(n, np.inf)
-    for i in prange(n):
-        close_count[i] = 0
-        if kind[i] != FLUID:
-            continue
+    best = np.full(rows.shape[0], np.inf)
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         m = 0
         b = np.inf
         for k in range(indptr[i], indptr[i + 1]):
@@ -314,8 +314,8 @@ def fluid_neighbourhood(pos, kind, n, indptr, indices, radius, close_count):
             if d < b:
                 b = d
         close_count[i] = m
-        best[i] = b
-    return np.sqrt(best.min()) if n > 0 else np.inf
+        best[q] = b
+    return np.sqrt(best.min()) if rows.shape[0] > 0 else np.inf
 
 
 @njit(cache=True, parallel=True)
@@ -365,10 +365,11 @@ def fluid_summary(pos, vel, p, vol, kind, n, grad_solid, grad_surface, visc_soli
 
 @njit(cache=True, parallel=True)
 def add_anti_clustering(
-    pos, vol, diam, kind, partner_index, n, indptr, indices, pair_weight, factor, out
+    pos, vol, diam, kind, partner_index, rows, indptr, indices, pair_weight, factor, out
 ):
     """n_i += factor sum_j w_a(r, l_i, l_j, V_j) over fluid neighbours except the partner."""
-    for i in prange(n):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         if kind[i] != FLUID:
             continue
         acc = 0.0

@@ -42,12 +42,10 @@ class PPESystem:
 
 
 @njit(cache=True, parallel=True)
-def _row_lengths(pos, kind, n, unknown_of, indptr, indices, support, counts):
+def _row_lengths(pos, particle_of, unknown_of, indptr, indices, support, counts):
     s2 = support * support
-    for i in prange(n):
-        k = unknown_of[i]
-        if k < 0:
-            continue
+    for k in prange(particle_of.shape[0]):
+        i = particle_of[k]
         m = 1
         for q in range(indptr[i], indptr[i + 1]):
             j = indices[q]
@@ -66,7 +64,7 @@ def _fill_rows(
     vel,
     vol,
     kind,
-    n,
+    particle_of,
     unknown_of,
     indptr,
     indices,
@@ -90,10 +88,8 @@ def _fill_rows(
     divergence,
 ):
     s2 = support * support
-    for i in prange(n):
-        k = unknown_of[i]
-        if k < 0:
-            continue
+    for k in prange(particle_of.shape[0]):
+        i = particle_of[k]
         p = row_ptr[k] + 1
         diag = 0.0
         div = 0.0
@@ -153,47 +149,19 @@ def assemble_ppe(
     unknown_of[particle_of] = np.arange(particle_of.size)
     counts = np.zeros(particle_of.size, np.int64)
     _row_lengths(
-        state.position,
-        state.kind,
-        n,
-        unknown_of,
-        neighbours.indptr,
-        neighbours.indices,
-        kernel.support,
-        counts,
-    )
+        state.position, particle_of, unknown_of, neighbours.indptr, neighbours.indices,
+        kernel.support, counts,
+    )  # fmt: skip
     row_ptr = np.zeros(particle_of.size + 1, np.int32)
     np.cumsum(counts, out=row_ptr[1:])
     cols = np.empty(row_ptr[-1], np.int32)
     data = np.empty(row_ptr[-1])
     rhs = np.empty(particle_of.size)
     _fill_rows(
-        state.position,
-        state.velocity,
-        state.volume,
-        state.kind,
-        n,
-        unknown_of,
-        neighbours.indptr,
-        neighbours.indices,
-        kernel.weight,
-        kernel.h,
-        kernel.support,
-        laplacian.pair_weight,
-        c_lap,
-        gradient.geometry,
-        c_grad,
-        flags.deficit,
-        flags.source_density,
-        n0,
-        gamma,
-        rho,
-        dt,
-        row_ptr,
-        cols,
-        data,
-        rhs,
-        divergence_out,
-    )
+        state.position, state.velocity, state.volume, state.kind, particle_of, unknown_of,
+        neighbours.indptr, neighbours.indices, kernel.weight, kernel.h, kernel.support,
+        laplacian.pair_weight, c_lap, gradient.geometry, c_grad, flags.deficit,
+        flags.source_density, n0, gamma, rho, dt, row_ptr, cols, data, rhs, divergence_out,
+    )  # fmt: skip
     coordinates = state.position[particle_of]
     return PPESystem(row_ptr, cols, data, rhs, unknown_of, particle_of, coordinates)

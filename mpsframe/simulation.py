@@ -292,13 +292,14 @@ class Simulation:
         self_w = k.weight(0.0, k.h) if k.includes_self else 0.0
         nb = self.neighbours
         number_density(
-            s.position, s.volume, s.kind, s.n, nb.indptr, nb.indices, k.weight, k.h, k.support,
-            self_w, out,
+            s.position, s.volume, s.kind, nb.rows, nb.indptr, nb.indices, k.weight, k.h,
+            k.support, self_w, out,
         )  # fmt: skip
         if ac.active:
             partner = s.index_of(s.partner[: s.n])
             add_anti_clustering(
-                s.position, s.volume, s.diameter, s.kind, partner, s.n, nb.indptr, nb.indices,
+                s.position, s.volume, s.diameter, s.kind, partner, nb.fluid_rows, nb.indptr,
+                nb.indices,
                 ac.pair_weight, ac.factor, out,
             )  # fmt: skip
 
@@ -307,22 +308,10 @@ class Simulation:
         s, m, w = self.state, self.method, self.work
         k, nb = m.kernel, self.neighbours
         viscous_acceleration(
-            s.position,
-            s.velocity,
-            s.volume,
-            s.kind,
-            s.n,
-            nb.indptr,
-            nb.indices,
-            k.weight,
-            k.h,
-            k.support,
-            m.laplacian.pair_weight,
-            m.constants.c_lap,
-            self.config.fluid.nu,
-            w.viscous,
-            w.viscous_solid,
-        )
+            s.position, s.velocity, s.volume, s.kind, nb.fluid_rows, nb.indptr, nb.indices,
+            k.weight, k.h, k.support, m.laplacian.pair_weight, m.constants.c_lap,
+            self.config.fluid.nu, w.viscous, w.viscous_solid,
+        )  # fmt: skip
         explicit_update(
             s.position, s.velocity, w.viscous, s.kind, s.n, 0.0, -self.config.fluid.g, dt
         )
@@ -389,26 +378,11 @@ class Simulation:
         s, m, w = self.state, self.method, self.work
         k, nb = m.kernel, self.neighbours
         pressure_gradient(
-            s.position,
-            s.pressure,
-            s.volume,
-            s.kind,
-            s.n,
-            nb.indptr,
-            nb.indices,
-            k.weight,
-            k.h,
-            k.support,
-            m.gradient.value,
-            m.gradient.geometry,
-            m.gradient.needs_minimum,
-            m.constants.c_grad,
-            w.flags.mirror,
-            0.0,
-            w.grad,
-            w.grad_solid,
-            w.grad_surface,
-        )
+            s.position, s.pressure, s.volume, s.kind, nb.fluid_rows, nb.indptr, nb.indices,
+            k.weight, k.h, k.support, m.gradient.value, m.gradient.geometry,
+            m.gradient.needs_minimum, m.constants.c_grad, w.flags.mirror, 0.0, w.grad,
+            w.grad_solid, w.grad_surface,
+        )  # fmt: skip
         pressure_update(s.position, s.velocity, w.grad, s.kind, s.n, self.config.fluid.rho, dt)
 
     # --- diagnostics and guards ---------------------------------------------------------
@@ -429,14 +403,9 @@ class Simulation:
             self._penetration_box,
         )
         nearest = fluid_neighbourhood(
-            s.position,
-            s.kind,
-            n,
-            nb.indptr,
-            nb.indices,
-            cfg.diagnostics.front_radius * cfg.scene.l0,
-            w.close_count,
-        )
+            s.position, s.kind, nb.fluid_rows, nb.indptr, nb.indices,
+            cfg.diagnostics.front_radius * cfg.scene.l0, w.close_count,
+        )  # fmt: skip
         wall_impulse = dt * np.array([rho * vsx - gsx, rho * vsy - gsy]) + collision.wall_impulse
         solve = self.last_solve
         row = dict(

@@ -21,9 +21,10 @@ from mpsframe.operators import FLUID
 
 @njit(cache=True, parallel=True)
 def _collision_impulses(
-    pos, vel, vol, diam, kind, n, indptr, indices, c_ff, c_fs, e, dv, dv_solid, hits
+    pos, vel, vol, diam, kind, rows, indptr, indices, c_ff, c_fs, e, dv, dv_solid, hits
 ):
-    for i in prange(n):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         dv[i, 0] = 0.0
         dv[i, 1] = 0.0
         dv_solid[i, 0] = 0.0
@@ -68,8 +69,9 @@ def _collision_impulses(
 
 
 @njit(cache=True, parallel=True)
-def _apply(pos, vel, dv, n, dt):
-    for i in prange(n):
+def _apply(pos, vel, dv, rows, dt):
+    for q in prange(rows.shape[0]):
+        i = rows[q]
         vel[i, 0] += dv[i, 0]
         vel[i, 1] += dv[i, 1]
         pos[i, 0] += dt * dv[i, 0]
@@ -102,27 +104,16 @@ class PairwiseCollision(Collision):
             self._dv_solid = np.zeros((state.capacity, 2))
             self._hits = np.zeros(state.capacity, np.int64)
         p = self.params
+        rows = neighbours.fluid_rows
         _collision_impulses(
-            state.position,
-            state.velocity,
-            state.volume,
-            state.diameter,
-            state.kind,
-            n,
-            neighbours.indptr,
-            neighbours.indices,
-            p.fluid_fluid,
-            p.fluid_wall,
-            p.restitution,
-            self._dv,
-            self._dv_solid,
-            self._hits,
-        )
-        _apply(state.position, state.velocity, self._dv, n, dt)
-        mass = rho * state.volume[:n]
-        impulse = (mass[:, None] * self._dv_solid[:n]).sum(axis=0)
-        # each fluid-fluid collision is seen from both particles
-        return CollisionStats(int(self._hits[:n].sum()), impulse)
+            state.position, state.velocity, state.volume, state.diameter, state.kind, rows,
+            neighbours.indptr, neighbours.indices, p.fluid_fluid, p.fluid_wall, p.restitution,
+            self._dv, self._dv_solid, self._hits,
+        )  # fmt: skip
+        _apply(state.position, state.velocity, self._dv, rows, dt)
+        mass = rho * state.volume[rows]
+        impulse = (mass[:, None] * self._dv_solid[rows]).sum(axis=0)
+        return CollisionStats(int(self._hits[rows].sum()), impulse)
 
 
 class NoCollision(Collision):

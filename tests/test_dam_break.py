@@ -88,14 +88,8 @@ def test_hdf5_layout_is_the_documented_contract(run):
         assert len(frames) == 11
         first = f["frames"][frames[0]]
         assert set(first) == {
-            "position",
-            "velocity",
-            "pressure",
-            "number_density",
-            "volume",
-            "diameter",
-            "kind",
-            "id",
+            "position", "velocity", "pressure", "number_density", "volume", "diameter", "kind",
+            "id", "status", "region",
         }
         assert first["kind"].dtype == np.int8 and "kinds" in first["kind"].attrs
         assert first.attrs["time"] == 0.0 and first.attrs["step"] == 0
