@@ -9,6 +9,7 @@ import argparse
 import functools
 import json
 import sys
+from pathlib import Path
 
 EXIT_OK, EXIT_INPUT, EXIT_DIVERGED = 0, 2, 3
 
@@ -28,11 +29,23 @@ def cmd_run(args) -> int:
     from mpsframe.simulation import Simulation
 
     config = _load(args)
-    sim = Simulation(config, output=args.output, overwrite=args.overwrite, progress=not args.quiet)
-    if sim.output_path.exists() and not args.overwrite:
-        raise InputError(f"output file exists: {sim.output_path} (use --overwrite to replace it)")
+    if args.resume:
+        resume = Path(args.resume)
+        if not resume.is_file():
+            raise InputError(f"cannot resume: no run file {resume}")
+        sim = Simulation(config, output=resume, progress=not args.quiet)
+    else:
+        resume = None
+        sim = Simulation(
+            config, output=args.output, overwrite=args.overwrite, progress=not args.quiet
+        )
+        if sim.output_path.exists() and not args.overwrite:
+            raise InputError(
+                f"output file exists: {sim.output_path} (use --overwrite to replace it, "
+                "or --resume to continue it)"
+            )
     try:
-        result = sim.run()
+        result = sim.run(resume=resume)
     except OutputExistsError as exc:
         raise InputError(str(exc)) from None
     rate = result.steps / result.wall_time if result.wall_time > 0 else 0.0
@@ -252,6 +265,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("-o", "--output", help="HDF5 output file (default: output.path)")
     run.add_argument("--overwrite", action="store_true", help="replace an existing output file")
     run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run.add_argument(
+        "--resume", metavar="RUN.h5", help="continue RUN.h5 from its last checkpoint"
+    )
     run.set_defaults(func=cmd_run)
     with_config(sub.add_parser("validate", help="check a configuration")).set_defaults(
         func=cmd_validate

@@ -99,4 +99,16 @@ class Polygon(_ShapeBase):
         return (v[:, 0].min(), v[:, 0].max(), v[:, 1].min(), v[:, 1].max())
 
 
+def outward_normal(signed_distance, points: np.ndarray, eps: float = 1e-7) -> np.ndarray:
+    """Unit gradient of a signed distance function at ``points`` (central differences)."""
+    ex, ey = np.array([eps, 0.0]), np.array([0.0, eps])
+    grad = np.column_stack(
+        [
+            signed_distance(points + ex) - signed_distance(points - ex),
+            signed_distance(points + ey) - signed_distance(points - ey),
+        ]
+    )
+    return grad / np.maximum(np.linalg.norm(grad, axis=1), 1e-30)[:, None]
+
+
 Shape = Annotated[Union[Rectangle, Circle, Polygon], Field(discriminator="type")]  # noqa: UP007

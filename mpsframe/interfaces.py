@@ -195,6 +195,8 @@ class CollisionStats:
 
     n_collisions: int
     wall_impulse: np.ndarray
+    #: impulse (N s / m) the fluid's collisions gave each moving body, (B, 2)
+    body_impulse: np.ndarray | None = None
 
 
 class Collision(Component):
@@ -227,10 +229,16 @@ class RefinementCriterion(Component):
 
     @abstractmethod
     def assign(
-        self, signed_distance: np.ndarray, diameter: np.ndarray, current: np.ndarray
+        self,
+        signed_distance: np.ndarray,
+        diameter: np.ndarray,
+        current: np.ndarray,
+        buffer: np.ndarray,
     ) -> np.ndarray:
         """New region index per particle (-1: background) from ``signed_distance`` (n, R),
-        regions ordered by priority (the first region that claims a particle wins)."""
+        regions ordered by priority (the first region that claims a particle wins).  A member
+        of region k leaves it only beyond ``buffer[k]`` outside (hysteresis against
+        flickering between levels)."""
 
 
 class Region(Component):
@@ -242,6 +250,11 @@ class Region(Component):
     """
 
     slot = "region"
+
+    @property
+    def buffer(self) -> float:
+        """Extra distance (m) outside the region a member must pass before it leaves."""
+        return 0.0
 
     @property
     @abstractmethod
@@ -277,17 +290,38 @@ class AntiClustering(Component):
 
 
 class MovingBody(Component):
-    """A rigid body made of wall and dummy particles whose motion is prescribed."""
+    """A rigid body of wall particles (its surface layer, pressure solved) around a solid
+    interior of dummy particles, moved by a prescribed motion.
+
+    Positions are ``particles()`` (at t = 0) plus ``displacement(t)``; every body particle
+    moves with ``velocity(t)``, which enters the viscous term, div(u*) and collisions.
+    """
 
     slot = "body"
 
     @abstractmethod
-    def velocity(self, time: float) -> np.ndarray:
-        """Translational velocity (2,) at ``time``."""
+    def particles(self) -> tuple[np.ndarray, np.ndarray]:
+        """(positions (m, 2), kinds (m,) WALL or DUMMY) at t = 0."""
 
     @abstractmethod
-    def displacement(self, t0: float, t1: float) -> np.ndarray:
-        """Rigid displacement (2,) between two times."""
+    def displacement(self, time: float) -> np.ndarray:
+        """Rigid displacement (2,) from t = 0."""
+
+    @abstractmethod
+    def velocity(self, time: float) -> np.ndarray:
+        """Translational velocity (2,)."""
+
+    @abstractmethod
+    def acceleration(self, time: float) -> np.ndarray:
+        """Acceleration (2,): enters the dummy pressure, P_d = P_w + rho (g - a) . dr."""
+
+    @abstractmethod
+    def signed_distance(self, points: np.ndarray, time: float) -> np.ndarray:
+        """Distance of points to the body surface at ``time``, negative inside."""
+
+    def max_speed(self, t0: float, t1: float) -> float:
+        """Largest speed over [t0, t1]: enters the Courant limit."""
+        return float(max(np.hypot(*self.velocity(t)) for t in np.linspace(t0, t1, 5)))
 
 
 #: Every slot the core knows, in the order ``mpsframe plugins`` lists them.

@@ -13,6 +13,7 @@ from mpsframe.interfaces import (
     GradientModel,
     Kernel,
     LaplacianModel,
+    MovingBody,
     PressureSolver,
     RefinementCriterion,
     Region,
@@ -36,6 +37,7 @@ class Method:
     refinement: RefinementCriterion
     anti_clustering: AntiClustering
     regions: list[Region]
+    bodies: list[MovingBody]
     constants: OperatorConstants
     gamma: float
     source_density: str
@@ -105,9 +107,11 @@ def build_method(config, registry: Registry | None = None) -> Method:
         parts["kernel"], parts["gradient"], parts["laplacian"], ctx.l0, m.normalisation, ctx.dim
     )
     regions = [build_component(registry, "region", r, ctx) for r in config.regions]
+    bodies = [build_component(registry, "body", b, ctx) for b in config.bodies]
     return Method(
         **parts,
         regions=regions,
+        bodies=bodies,
         constants=constants,
         gamma=m.ppe.gamma,
         source_density=m.ppe.source_density,

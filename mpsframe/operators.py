@@ -249,11 +249,11 @@ def laplacian_of_scalar(
 
 
 @njit(cache=True, parallel=True)
-def extrapolate_dummy_pressure(pos, p, kind, anchor, n, rho, ax, ay):
+def extrapolate_dummy_pressure(pos, p, kind, anchor, body, n, rho, accel):
     """P_d = P_w + rho a . (r_d - r_w) from the anchor wall particle when P_w > 0, else 0.
 
-    ``(ax, ay)`` is the effective body force per unit mass (gravity minus the solid's
-    acceleration); the result is clipped at zero.
+    ``accel[b + 1]`` is the effective body force per unit mass of solid ``b`` (``b = -1``: the
+    tank): gravity minus the solid's acceleration.  The result is clipped at zero.
     """
     for i in prange(n):
         if kind[i] != DUMMY:
@@ -262,6 +262,8 @@ def extrapolate_dummy_pressure(pos, p, kind, anchor, n, rho, ax, ay):
         if w < 0 or p[w] <= 0.0:
             p[i] = 0.0
             continue
+        ax = accel[body[i] + 1, 0]
+        ay = accel[body[i] + 1, 1]
         val = p[w] + rho * (ax * (pos[i, 0] - pos[w, 0]) + ay * (pos[i, 1] - pos[w, 1]))
         p[i] = val if val > 0.0 else 0.0
 
@@ -294,8 +296,9 @@ def pressure_update(pos, vel, grad, kind, n, rho, dt):
 
 
 @njit(cache=True, parallel=True)
-def fluid_neighbourhood(pos, kind, rows, indptr, indices, radius, close_count):
-    """Per fluid particle: fluid neighbours within ``radius``; returns the nearest fluid pair."""
+def fluid_neighbourhood(pos, kind, partner_index, rows, indptr, indices, radius, close_count):
+    """Per fluid particle: fluid neighbours within ``radius``; returns the nearest fluid pair
+    (a coalescing pair, drawn together on purpose, does not count)."""
     r2max = radius * radius
     best = np.full(rows.shape[0], np.inf)
     for q in prange(rows.shape[0]):
@@ -311,7 +314,7 @@ def fluid_neighbourhood(pos, kind, rows, indptr, indices, radius, close_count):
             d = dx * dx + dy * dy
             if d < r2max:
                 m += 1
-            if d < b:
+            if d < b and j != partner_index[i]:
                 b = d
         close_count[i] = m
         best[q] = b
@@ -384,3 +387,45 @@ def add_anti_clustering(
             if r2 < lim * lim:
                 acc += pair_weight(np.sqrt(r2), diam[i], diam[j], vol[j])
         out[i] += factor * acc
+
+
+@njit(cache=True, parallel=True)
+def forces_on_bodies(
+    pos, vel, p, vol, kind, body, rows, indptr, indices, kernel, h, support, value, geometry,
+    needs_minimum, c_grad, pair_weight, c_lap, rho, nu, n_bodies, out,
+):
+    """Pressure + viscous force (N/m) of each fluid row on each moving body: out (rows, B, 2).
+
+    The force on the body is minus the pair part of the fluid particle's pressure force
+    (-V_i grad P_i) and viscous force (rho V_i nu lap u_i) due to that body's particles.
+    """
+    s2 = support * support
+    for q in prange(rows.shape[0]):
+        i = rows[q]
+        for b in range(n_bodies):
+            out[q, b, 0] = 0.0
+            out[q, b, 1] = 0.0
+        ref = p[i]
+        if needs_minimum:
+            for k in range(indptr[i], indptr[i + 1]):
+                j = indices[k]
+                dx = pos[j, 0] - pos[i, 0]
+                dy = pos[j, 1] - pos[i, 1]
+                if dx * dx + dy * dy < s2 and p[j] < ref:
+                    ref = p[j]
+        for k in range(indptr[i], indptr[i + 1]):
+            j = indices[k]
+            b = body[j]
+            if b < 0 or kind[j] == FLUID:
+                continue
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            r2 = dx * dx + dy * dy
+            if r2 >= s2 or r2 < _COINCIDENT2:
+                continue
+            r = np.sqrt(r2)
+            w = kernel(r, h)
+            g = geometry(r, w, vol[j]) * value(p[i], p[j], ref) * c_grad * vol[i]
+            a = pair_weight(r, w, vol[j]) * c_lap * nu * rho * vol[i]
+            out[q, b, 0] += g * dx - a * (vel[j, 0] - vel[i, 0])
+            out[q, b, 1] += g * dy - a * (vel[j, 1] - vel[i, 1])

@@ -156,7 +156,7 @@ class SplitCoalesce:
 
     # --- the cycle ----------------------------------------------------------------------
 
-    def advance(self, state: ParticleState, step: int, time: float, neighbours, bodies=None):
+    def advance(self, state: ParticleState, step: int, time: float, neighbours, bodies=()):
         """Progress running processes; at a cycle start finish them and start new ones."""
         stats = RefinementStats()
         if step % CYCLE == 0:
@@ -189,7 +189,10 @@ class SplitCoalesce:
         if idx.size == 0:
             return
         sd = self.signed_distances(state.position[idx])
-        state.region[idx] = self.criterion.assign(sd, state.diameter[idx], state.region[idx])
+        buffer = np.array([r.buffer for r in self.regions])
+        state.region[idx] = self.criterion.assign(
+            sd, state.diameter[idx], state.region[idx], buffer
+        )
 
     def intervals(self, region: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per-particle (V_min, V_max) for region indices (-1: background)."""

@@ -75,6 +75,13 @@ def block_particles(x: tuple[float, float], y: tuple[float, float], l0: float) -
     return np.column_stack([xx.ravel(), yy.ravel()])
 
 
+def _outside_bodies(points: np.ndarray, bodies, l0: float) -> np.ndarray:
+    keep = np.ones(points.shape[0], bool)
+    for body in bodies:
+        keep &= body.signed_distance(points, 0.0) >= 0.5 * l0 - 1e-12
+    return points[keep]
+
+
 def anchor_dummies(state: ParticleState) -> None:
     """Point each dummy at its nearest wall particle of the same solid (body index)."""
     n = state.n
@@ -89,12 +96,18 @@ def anchor_dummies(state: ParticleState) -> None:
         state.wall_anchor[dummies] = walls[nearest]
 
 
-def build_scene(config, support: float) -> Scene:
-    """Particles of the configured scene; ``support`` sets the default wall thickness."""
+def build_scene(config, support: float, bodies=()) -> Scene:
+    """Particles of the configured scene; ``support`` sets the default wall thickness.
+
+    Body particles (``bodies``: built MovingBody components) are added with their body index
+    and their t = 0 positions in ``state.extra['origin']``; fluid particles closer than l0/2 to
+    a body surface (or inside it) are left out.
+    """
     sc = config.scene
     l0 = sc.l0
     layers = sc.wall_layers or max(int(math.ceil(support / l0 - 1e-9)), 1)
-    blocks = [block_particles(b.x, b.y, l0) for b in sc.fluid]
+    blocks = [_outside_bodies(block_particles(b.x, b.y, l0), bodies, l0) for b in sc.fluid]
+    body_parts = [body.particles() for body in bodies]
     n_fluid = sum(b.shape[0] for b in blocks)
     tank_geo = None
     solid_pos = np.zeros((0, 2))
@@ -104,7 +117,9 @@ def build_scene(config, support: float) -> Scene:
             sc.tank.width, sc.tank.height, l0, layers, sc.tank.closed_top
         )
         tank_geo = TankGeometry(sc.tank.width, sc.tank.height, sc.tank.closed_top, spacing)
-    state = ParticleState.allocate(int(1.2 * (n_fluid + solid_pos.shape[0])) + 64)
+    n_body = sum(p.shape[0] for p, _ in body_parts)
+    state = ParticleState.allocate(int(1.2 * (n_fluid + solid_pos.shape[0] + n_body)) + 64)
+    state.extra["origin"] = np.zeros((state.capacity, 2))
     rho, g = config.fluid.rho, config.fluid.g
     for block, cfg in zip(blocks, sc.fluid):
         s = state.add(block, Kind.FLUID, l0, velocity=np.asarray(cfg.velocity))
@@ -113,6 +128,10 @@ def build_scene(config, support: float) -> Scene:
     if solid_pos.shape[0]:
         state.add(solid_pos[solid_kind == Kind.WALL], Kind.WALL, l0)
         state.add(solid_pos[solid_kind == Kind.DUMMY], Kind.DUMMY, l0)
+    for b, (pos, kind) in enumerate(body_parts):
+        for k in (Kind.WALL, Kind.DUMMY):
+            s = state.add(pos[kind == k], k, l0, body=b)
+            state.extra["origin"][s] = pos[kind == k]
     anchor_dummies(state)
     if sc.domain is not None:
         domain = (tuple(sc.domain[0]), tuple(sc.domain[1]))

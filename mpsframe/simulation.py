@@ -20,10 +20,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 from threadpoolctl import threadpool_limits
 
-from mpsframe.config import dump_config
+from mpsframe.config import ConfigError, dump_config
+from mpsframe.config.errors import format_path
 from mpsframe.diagnostics import DiagnosticsLog, dam_break_front
+from mpsframe.geometry import outward_normal
 from mpsframe.interfaces import SurfaceFlags
 from mpsframe.method import Method, build_context, build_method
 from mpsframe.neighbors import NeighbourList
@@ -33,10 +36,19 @@ from mpsframe.operators import (
     extrapolate_dummy_pressure,
     fluid_neighbourhood,
     fluid_summary,
+    forces_on_bodies,
     number_density,
     pressure_gradient,
     pressure_update,
     viscous_acceleration,
+)
+from mpsframe.output.checkpoint import (
+    Checkpoint,
+    checkpoint_path,
+    first_difference,
+    parse_interval,
+    read_checkpoint,
+    write_checkpoint,
 )
 from mpsframe.output.hdf5 import RunWriter
 from mpsframe.output.xdmf import write_xdmf
@@ -97,6 +109,31 @@ def count_distinct(values: np.ndarray, rel: float = 1e-6) -> int:
     return int(1 + np.count_nonzero(np.diff(v) > rel * v[1:]))
 
 
+class _CheckpointSchedule:
+    """When to checkpoint: every so many simulated seconds or wall-clock seconds."""
+
+    def __init__(self, schedule: tuple[str, float] | None, time: float) -> None:
+        self.schedule = schedule
+        self._last_wall = _time.perf_counter()
+        if schedule is not None and schedule[0] == "sim":
+            self._next = (math.floor(time / schedule[1] + 1e-9) + 1) * schedule[1]
+
+    def due(self, time: float) -> bool:
+        if self.schedule is None:
+            return False
+        kind, interval = self.schedule
+        if kind == "sim":
+            if time + 1e-12 >= self._next:
+                self._next = (math.floor(time / interval + 1e-9) + 1) * interval
+                return True
+            return False
+        now = _time.perf_counter()
+        if now - self._last_wall >= interval:
+            self._last_wall = now
+            return True
+        return False
+
+
 class PhaseClock:
     """Wall time spent in each phase of the step, summed over the run."""
 
@@ -154,7 +191,7 @@ class Simulation:
         # AMG) would spin on the same cores and slow every parallel loop down 2-3x.
         threadpool_limits(1, user_api="blas")
         self.method: Method = build_method(config, registry)
-        self.scene = build_scene(config, self.method.kernel.support)
+        self.scene = build_scene(config, self.method.kernel.support, self.method.bodies)
         self.state = self.scene.state
         self.neighbours = NeighbourList(self.method.kernel.support, self.method.skin)
         self.time = 0.0
@@ -169,6 +206,8 @@ class Simulation:
         self.last_solve = None
         self._structure_changed = True
         self.clock = PhaseClock()
+        self._wall_offset = 0.0
+        self._body_projection = (0, np.zeros((len(self.method.bodies), 2)))
         self.refiner = self._build_refiner()
         self.refinement_stats = RefinementStats()
 
@@ -178,36 +217,42 @@ class Simulation:
         """Call ``fn(sim)`` after every step on which ``schedule`` is due (default: every step)."""
         self._callbacks.append((fn, schedule or IterationInterval(1)))
 
-    def run(self) -> RunResult:
-        """Advance to ``time.end``, writing frames and diagnostics; never raises on divergence."""
+    def run(self, resume: str | Path | None = None) -> RunResult:
+        """Advance to ``time.end``, writing frames and diagnostics; never raises on divergence.
+
+        ``resume``: a run file with a checkpoint next to it; the run continues from the
+        checkpoint, keeps the frames up to it and appends after it.
+        """
         cfg = self.config
-        writer = RunWriter(self.output_path, self._file_attrs(), overwrite=self.overwrite)
-        frames = TimeInterval(cfg.output.frame_interval)
+        schedule = parse_interval(cfg.output.checkpoint_every)
+        if resume is not None:
+            writer, frames = self._restore(Path(resume))
+        else:
+            writer = RunWriter(self.output_path, self._file_attrs(), overwrite=self.overwrite)
+            frames = TimeInterval(cfg.output.frame_interval)
+        checkpoints = _CheckpointSchedule(schedule, self.time)
         bar = self._progress_bar()
         start = _time.perf_counter()
-        self._start = start
+        self._start = start - self._wall_offset
         status, message = "completed", ""
         try:
-            frames.due(self)
-            if self.step_index == 0:  # the first frame shows the initial number density
-                self.neighbours.update(self.state)
+            if resume is None:
+                frames.due(self)
+                self.neighbours.update(self.state)  # the first frame shows the initial n
                 self._number_density(self.state.number_density)
-            writer.write_frame(self.state, self.time, self.step_index, cfg.output.include_dummies)
-            write_xdmf(writer.path, writer.file)
+                self._write_frame(writer)
             while self.time < cfg.time.end - 1e-12:
                 t0 = _time.perf_counter()
                 self.step()
                 if self.step_index == 1:
                     writer.file.attrs["first_step_time"] = _time.perf_counter() - t0
-                for fn, schedule in self._callbacks:
-                    if schedule.due(self):
+                for fn, callback_schedule in self._callbacks:
+                    if callback_schedule.due(self):
                         fn(self)
                 if frames.due(self):
-                    writer.append_diagnostics(self.log.take())
-                    writer.write_frame(
-                        self.state, self.time, self.step_index, cfg.output.include_dummies
-                    )
-                    write_xdmf(writer.path, writer.file)
+                    self._write_frame(writer)
+                if checkpoints.due(self.time):
+                    self.checkpoint(writer, frames)
                 if bar is not None and self.step_index % 10 == 0:
                     self._update_bar(bar)
         except Diverged as exc:
@@ -216,7 +261,7 @@ class Simulation:
             status, message = "interrupted", f"interrupted at step {self.step_index}"
             raise
         finally:
-            wall = _time.perf_counter() - start
+            wall = _time.perf_counter() - self._start
             writer.append_diagnostics(self.log.take())
             writer.set_status(status, message)
             writer.file.attrs["steps"] = self.step_index
@@ -228,13 +273,75 @@ class Simulation:
             if bar is not None:
                 self._update_bar(bar)
                 bar.close()
-        return RunResult(status, message, self.step_index, self.time, wall, self.output_path)
+        return RunResult(status, message, self.step_index, self.time, wall, writer.path)
+
+    def _write_frame(self, writer: RunWriter) -> None:
+        writer.append_diagnostics(self.log.take())
+        dummies = self.config.output.include_dummies
+        writer.write_frame(self.state, self.time, self.step_index, dummies)
+        write_xdmf(writer.path, writer.file)
+
+    # --- checkpoints --------------------------------------------------------------------
+
+    def checkpoint(self, writer: RunWriter, frames: TimeInterval) -> Path:
+        """Write the full state next to the run file (atomically) and drop the caches that
+        would make results depend on when this happened (Verlet list, AMG hierarchy)."""
+        writer.append_diagnostics(self.log.take())
+        self.neighbours.invalidate()
+        self._structure_changed = True
+        rng = self.refiner.rng.bit_generator.state if self.refiner is not None else None
+        cp = Checkpoint(
+            state=self.state,
+            time=self.time,
+            step=self.step_index,
+            frames_written=writer.n_frames,
+            next_frame_time=frames._next,
+            diagnostics_rows=writer.diagnostics_rows,
+            wall_time=_time.perf_counter() - self._start,
+            config=dump_config(self.config),
+            rng_state=rng,
+            components={k: c.state_dict() for k, c in self.method.components().items()},
+        )
+        path = checkpoint_path(writer.path)
+        write_checkpoint(path, cp)
+        return path
+
+    def _restore(self, run_path: Path) -> tuple[RunWriter, TimeInterval]:
+        """Load the checkpoint next to ``run_path`` after checking the config may resume it."""
+        cp_path = checkpoint_path(run_path)
+        if not cp_path.is_file():
+            raise ConfigError(
+                "output.checkpoint_every",
+                f"no checkpoint next to {run_path} ({cp_path.name}): the run wrote none",
+            )
+        cp = read_checkpoint(cp_path)
+        diff = first_difference(yaml.safe_load(cp.config), self.config.model_dump(mode="json"))
+        if diff is not None:
+            where, was, now = diff
+            raise ConfigError(
+                format_path(where),
+                f"differs from the run being resumed ({was!r} in {run_path.name}, {now!r} now); "
+                "only time.end and output settings may change",
+            )
+        self.state = self.scene.state = cp.state
+        self.time, self.step_index = cp.time, cp.step
+        if self.refiner is not None and cp.rng_state is not None:
+            self.refiner.rng.bit_generator.state = cp.rng_state
+        for key, comp in self.method.components().items():
+            comp.load_state_dict(cp.components.get(key, {}))
+        self._wall_offset = cp.wall_time
+        writer = RunWriter.reopen(run_path, cp.frames_written, cp.diagnostics_rows)
+        writer.file.attrs["config"] = dump_config(self.config)
+        frames = TimeInterval(self.config.output.frame_interval, _next=cp.next_frame_time)
+        return writer, frames
 
     def step(self) -> None:
         """One fractional step, as in the paper's flowchart."""
         s, m, clock = self.state, self.method, self.clock
         rho = self.config.fluid.rho
         dt = self._time_step()
+        with clock("bodies"):
+            self._move_bodies(self.time + dt)
         with clock("refinement"):
             self._refine()
         self.work.ensure(s.capacity)
@@ -257,6 +364,8 @@ class Simulation:
             raw_min, n_negative = self._solve_pressure(system)
         with clock("correction"):
             self._correct(dt)
+        with clock("bodies"):
+            self._keep_out_of_bodies(self.time + dt)
         self.time += dt
         self.step_index += 1
         self.dt = dt
@@ -267,7 +376,9 @@ class Simulation:
     # --- the steps of Fig. 4a -----------------------------------------------------------
 
     def _time_step(self) -> float:
-        dt = stable_dt(self.state, self.config.time, self.config.fluid.nu)
+        t0, t1 = self.time, self.time + self.config.time.dt_max
+        body_speed = max((b.max_speed(t0, t1) for b in self.method.bodies), default=0.0)
+        dt = stable_dt(self.state, self.config.time, self.config.fluid.nu, body_speed)
         if dt < self.config.time.dt_min:
             raise Diverged(
                 self.step_index,
@@ -281,7 +392,9 @@ class Simulation:
         """Split/coalesce cycle (every five steps); the single-resolution default skips it."""
         if self.refiner is None:
             return
-        stats = self.refiner.advance(self.state, self.step_index, self.time, self.neighbours)
+        stats = self.refiner.advance(
+            self.state, self.step_index, self.time, self.neighbours, self.method.bodies
+        )
         if stats.changed:
             self._structure_changed = True
         self.refinement_stats = stats
@@ -361,16 +474,11 @@ class Simulation:
         n_negative = int((fluid_x < 0).sum())
         if m.clamp_negative_pressure:
             np.maximum(p[: s.n], 0.0, out=p[: s.n])
+        g = np.array([0.0, -self.config.fluid.g])
+        accel = np.array([g] + [g - b.acceleration(self.time) for b in m.bodies])
         extrapolate_dummy_pressure(
-            s.position,
-            p,
-            s.kind,
-            s.wall_anchor,
-            s.n,
-            self.config.fluid.rho,
-            0.0,
-            -self.config.fluid.g,
-        )
+            s.position, p, s.kind, s.wall_anchor, s.body, s.n, self.config.fluid.rho, accel
+        )  # fmt: skip
         return raw_min, n_negative
 
     def _correct(self, dt: float) -> None:
@@ -402,8 +510,9 @@ class Simulation:
             w.viscous_solid,
             self._penetration_box,
         )
+        partner = s.index_of(s.partner[:n]) if self.refiner is not None else np.full(n, -1)
         nearest = fluid_neighbourhood(
-            s.position, s.kind, nb.fluid_rows, nb.indptr, nb.indices,
+            s.position, s.kind, partner, nb.fluid_rows, nb.indptr, nb.indices,
             cfg.diagnostics.front_radius * cfg.scene.l0, w.close_count,
         )  # fmt: skip
         wall_impulse = dt * np.array([rho * vsx - gsx, rho * vsy - gsy]) + collision.wall_impulse
@@ -439,6 +548,10 @@ class Simulation:
             )
             row["front_position"] = front
             row["column_height"] = height
+        if self.method.bodies:
+            row.update(self._body_rows(dt, collision))
+            row["wall_impulse"] = row["wall_impulse"] - self._body_projection[1].sum(axis=0)
+            row["wall_penetrations"] += self._body_penetrations()
         self.log.record(**row)
         self._last_row = row
 
@@ -459,6 +572,88 @@ class Simulation:
             n_diameters=count_distinct(diam),
             n_diameters_interface=count_distinct(diam[near]) if sd.shape[1] else 0,
             angular_momentum=float((mass * (pos[:, 0] * vel[:, 1] - pos[:, 1] * vel[:, 0])).sum()),
+        )
+
+    def _move_bodies(self, time: float) -> None:
+        """Put every body particle at its position and velocity at ``time``."""
+        s = self.state
+        if not self.method.bodies:
+            return
+        body = s.body[: s.n]
+        origin = s.extra["origin"][: s.n]
+        for b, moving in enumerate(self.method.bodies):
+            mask = body == b
+            s.position[: s.n][mask] = origin[mask] + moving.displacement(time)
+            s.velocity[: s.n][mask] = moving.velocity(time)
+
+    def _keep_out_of_bodies(self, time: float) -> None:
+        """Put fluid particles that crossed a body's outline back on it, without approach.
+
+        A body is a coarse lattice moved kinematically; a fine particle can be caught in its
+        leading face and carried into it (collision corrects velocities, not positions).  Any
+        fluid centre inside the outline (signed distance < 0) is moved to the surface along the
+        normal and loses its velocity into the body relative to the body; the momentum this
+        takes is booked as the body's (and the walls') impulse.
+        """
+        self._body_projection = (0, np.zeros((len(self.method.bodies), 2)))
+        if not self.method.bodies:
+            return
+        s = self.state
+        fluid = np.flatnonzero(s.kind[: s.n] == Kind.FLUID)
+        count, impulse = 0, self._body_projection[1]
+        for b, body in enumerate(self.method.bodies):
+            pos = s.position[fluid]
+            sd = body.signed_distance(pos, time)
+            inside = sd < 0.0
+            if not inside.any():
+                continue
+            idx = fluid[inside]
+            normal = outward_normal(lambda q, b=body: b.signed_distance(q, time), pos[inside])
+            s.position[idx] -= sd[inside, None] * normal
+            rel = s.velocity[idx] - body.velocity(time)
+            vn = (rel * normal).sum(axis=1)
+            dv = -np.minimum(vn, 0.0)[:, None] * normal
+            s.velocity[idx] += dv
+            mass = self.config.fluid.rho * s.volume[idx]
+            impulse[b] -= (mass[:, None] * dv).sum(axis=0)
+            count += int(inside.sum())
+        self._body_projection = (count, impulse)
+
+    def _body_rows(self, dt: float, collision) -> dict:
+        """Force of the fluid on each body (pressure + viscous + collisions), its position
+        (centre of its particles) and velocity: ``body_*`` for body 0, ``body<k>_*`` after."""
+        s, m, nb = self.state, self.method, self.neighbours
+        k = m.kernel
+        n_bodies = len(m.bodies)
+        rows = nb.fluid_rows
+        per_row = np.zeros((rows.shape[0], n_bodies, 2))
+        forces_on_bodies(
+            s.position, s.velocity, s.pressure, s.volume, s.kind, s.body, rows, nb.indptr,
+            nb.indices, k.weight, k.h, k.support, m.gradient.value, m.gradient.geometry,
+            m.gradient.needs_minimum, m.constants.c_grad, m.laplacian.pair_weight,
+            m.constants.c_lap, self.config.fluid.rho, self.config.fluid.nu, n_bodies, per_row,
+        )  # fmt: skip
+        force = per_row.sum(axis=0)
+        if collision.body_impulse is not None and collision.body_impulse.shape[0] == n_bodies:
+            force += collision.body_impulse / dt
+        projected, on_bodies = self._body_projection
+        force += on_bodies / dt
+        out = {"n_body_projections": projected}
+        body = s.body[: s.n]
+        for b, moving in enumerate(m.bodies):
+            name = "body" if b == 0 else f"body{b}"
+            out[f"{name}_force"] = force[b]
+            out[f"{name}_position"] = s.position[: s.n][body == b].mean(axis=0)
+            out[f"{name}_velocity"] = np.asarray(moving.velocity(self.time), float)
+        return out
+
+    def _body_penetrations(self) -> int:
+        """Fluid particles behind a body's wall layer (signed distance < -l0/2)."""
+        s = self.state
+        pos = s.position[: s.n][s.kind[: s.n] == Kind.FLUID]
+        half = 0.5 * self.config.scene.l0
+        return int(
+            sum((b.signed_distance(pos, self.time) < -half).sum() for b in self.method.bodies)
         )
 
     @property

@@ -16,13 +16,14 @@ def max_fluid_speed(state) -> float:
     return float(np.sqrt((v * v).sum(axis=1).max()))
 
 
-def stable_dt(state, time_cfg, nu: float) -> float:
-    """min(dt_max, cfl l_min / max|u|, viscous_number l_min^2 / nu) over fluid particles."""
+def stable_dt(state, time_cfg, nu: float, solid_speed: float = 0.0) -> float:
+    """min(dt_max, cfl l_min / max|u|, viscous_number l_min^2 / nu); |u| is the fastest fluid
+    particle or moving body (``solid_speed``)."""
     n = state.n
     fluid = state.kind[:n] == Kind.FLUID
     l_min = float(state.diameter[:n][fluid].min()) if fluid.any() else float("inf")
     dt = time_cfg.dt_max
-    speed = max_fluid_speed(state)
+    speed = max(max_fluid_speed(state), solid_speed)
     if speed > 0:
         dt = min(dt, time_cfg.cfl * l_min / speed)
     if nu > 0:

@@ -21,7 +21,8 @@ from mpsframe.operators import FLUID
 
 @njit(cache=True, parallel=True)
 def _collision_impulses(
-    pos, vel, vol, diam, kind, rows, indptr, indices, c_ff, c_fs, e, dv, dv_solid, hits
+    pos, vel, vol, diam, kind, body, rows, indptr, indices, c_ff, c_fs, e, dv, dv_solid,
+    dv_body, hit_body, hits,
 ):
     for q in prange(rows.shape[0]):
         i = rows[q]
@@ -29,6 +30,9 @@ def _collision_impulses(
         dv[i, 1] = 0.0
         dv_solid[i, 0] = 0.0
         dv_solid[i, 1] = 0.0
+        dv_body[i, 0] = 0.0
+        dv_body[i, 1] = 0.0
+        hit_body[i] = -1
         hits[i] = 0
         if kind[i] != FLUID:
             continue
@@ -60,6 +64,10 @@ def _collision_impulses(
             if not fluid_j:
                 sx -= imp * nx
                 sy -= imp * ny
+                if body[j] >= 0:
+                    dv_body[i, 0] -= imp * nx
+                    dv_body[i, 1] -= imp * ny
+                    hit_body[i] = body[j]
             m += 1
         dv[i, 0] = ax
         dv[i, 1] = ay
@@ -95,6 +103,8 @@ class PairwiseCollision(Collision):
         super().__init__(params, context)
         self._dv = np.zeros((0, 2))
         self._dv_solid = np.zeros((0, 2))
+        self._dv_body = np.zeros((0, 2))
+        self._hit_body = np.zeros(0, np.int64)
         self._hits = np.zeros(0, np.int64)
 
     def apply(self, state, neighbours, dt, rho):
@@ -102,18 +112,28 @@ class PairwiseCollision(Collision):
         if self._dv.shape[0] < n:
             self._dv = np.zeros((state.capacity, 2))
             self._dv_solid = np.zeros((state.capacity, 2))
+            self._dv_body = np.zeros((state.capacity, 2))
+            self._hit_body = np.zeros(state.capacity, np.int64)
             self._hits = np.zeros(state.capacity, np.int64)
         p = self.params
         rows = neighbours.fluid_rows
         _collision_impulses(
-            state.position, state.velocity, state.volume, state.diameter, state.kind, rows,
-            neighbours.indptr, neighbours.indices, p.fluid_fluid, p.fluid_wall, p.restitution,
-            self._dv, self._dv_solid, self._hits,
+            state.position, state.velocity, state.volume, state.diameter, state.kind,
+            state.body, rows, neighbours.indptr, neighbours.indices, p.fluid_fluid,
+            p.fluid_wall, p.restitution, self._dv, self._dv_solid, self._dv_body,
+            self._hit_body, self._hits,
         )  # fmt: skip
         _apply(state.position, state.velocity, self._dv, rows, dt)
         mass = rho * state.volume[rows]
         impulse = (mass[:, None] * self._dv_solid[rows]).sum(axis=0)
-        return CollisionStats(int(self._hits[rows].sum()), impulse)
+        n_bodies = int(state.body[: state.n].max()) + 1 if state.n else 0
+        on_bodies = np.zeros((max(n_bodies, 0), 2))
+        hit = self._hit_body[rows]
+        if n_bodies > 0 and (hit >= 0).any():
+            # the body receives minus the fluid's impulse (a particle touching two bodies at
+            # once is booked to the last one)
+            np.add.at(on_bodies, hit[hit >= 0], -(mass[:, None] * self._dv_body[rows])[hit >= 0])
+        return CollisionStats(int(self._hits[rows].sum()), impulse, on_bodies)
 
 
 class NoCollision(Collision):

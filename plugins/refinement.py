@@ -1,6 +1,7 @@
 """Entry criteria for the refinement regions (paper §4.1).
 
 ``center_of_mass``: a particle belongs to a region when its centre is inside (VSP-MPS).
+A region's ``buffer`` (adaptive regions) keeps members in until they are that far outside.
 ``whole_particle``: it enters a region only when its whole disc (radius l/2) is inside and
 leaves only when its whole disc is outside; a particle straddling the boundary keeps its
 region, so freshly split daughters do not merge back (AVSP-MPS).
@@ -50,7 +51,7 @@ class NoRefinement(RefinementCriterion):
     def active(self) -> bool:
         return False
 
-    def assign(self, signed_distance, diameter, current):
+    def assign(self, signed_distance, diameter, current, buffer):
         return np.full(diameter.shape[0], -1, np.int16)
 
 
@@ -61,8 +62,10 @@ class CenterOfMass(RefinementCriterion):
     summary = "centre inside the region (VSP-MPS entry criterion)"
     Params = CycleParams
 
-    def assign(self, signed_distance, diameter, current):
-        return _first_member(signed_distance < 0.0)
+    def assign(self, signed_distance, diameter, current, buffer):
+        regions = np.arange(signed_distance.shape[1])[None, :]
+        staying = (current[:, None] == regions) & (signed_distance < buffer[None, :])
+        return _first_member((signed_distance < 0.0) | staying)
 
 
 class WholeParticle(RefinementCriterion):
@@ -72,12 +75,11 @@ class WholeParticle(RefinementCriterion):
     summary = "whole disc inside/outside, straddlers keep their region (AVSP-MPS)"
     Params = CycleParams
 
-    def assign(self, signed_distance, diameter, current):
+    def assign(self, signed_distance, diameter, current, buffer):
         half = 0.5 * diameter[:, None]
         regions = np.arange(signed_distance.shape[1])[None, :]
-        straddling = np.abs(signed_distance) <= half
-        member = (signed_distance < -half) | (straddling & (current[:, None] == regions))
-        return _first_member(member)
+        staying = (current[:, None] == regions) & (signed_distance <= half + buffer[None, :])
+        return _first_member((signed_distance < -half) | staying)
 
 
 @hookimpl

@@ -110,6 +110,19 @@ class OutputSection(Section):
     path: str | None = Field(None, description="HDF5 file; default runs/<config name>.h5")
     frame_interval: float = Field(0.02, gt=0, description="simulated time between frames (s)")
     include_dummies: bool = Field(False, description="write dummy wall particles in frames")
+    checkpoint_every: float | str | None = Field(
+        None,
+        description="write RUN.checkpoint.h5 every this many simulated seconds, or at a "
+        "wall-clock interval such as '10min' (resume with mpsframe run --resume RUN.h5)",
+    )
+
+    @field_validator("checkpoint_every")
+    @classmethod
+    def _interval(cls, v):
+        from mpsframe.output.checkpoint import parse_interval
+
+        parse_interval(v)
+        return v
 
 
 class DiagnosticsSection(Section):

@@ -62,6 +62,31 @@ class RunWriter:
         self.diagnostics = self.file.create_group("diagnostics")
         self.n_frames = 0
 
+    @classmethod
+    def reopen(cls, path: str | Path, frames_keep: int, diagnostics_rows: int) -> RunWriter:
+        """Open an existing run to append after a checkpoint: frames from ``frames_keep`` on and
+        diagnostics rows from ``diagnostics_rows`` on (written after the checkpoint) are
+        dropped."""
+        self = cls.__new__(cls)
+        self.path = Path(path)
+        self.file = h5py.File(self.path, "a")
+        self.frames = self.file["frames"]
+        self.diagnostics = self.file["diagnostics"]
+        for name in sorted(self.frames):
+            if int(name) >= frames_keep:
+                del self.frames[name]
+        for ds in self.diagnostics.values():
+            if ds.shape[0] > diagnostics_rows:
+                ds.resize(diagnostics_rows, axis=0)
+        self.n_frames = frames_keep
+        self.set_status("running", "")
+        self.file.flush()
+        return self
+
+    @property
+    def diagnostics_rows(self) -> int:
+        return max((ds.shape[0] for ds in self.diagnostics.values()), default=0)
+
     def set_status(self, status: str, message: str) -> None:
         self.file.attrs["status"] = status
         self.file.attrs["status_message"] = message

@@ -1,0 +1,23 @@
+# AVSP-MPS: the moving-obstacle dam break (see mps_obstacle.yaml) at coarse l0 = 5 mm with an
+# adaptive fine region: particles within d = 0.02 m of the obstacle are fine (LP intervals),
+# whole-particle entry, a buffer band of 5 mm against flickering between levels.
+name: avsp_obstacle
+scene:
+  l0: 0.005
+  tank: {width: 0.32, height: 0.24, closed_top: true}
+  fluid:
+    - {x: [0.0, 0.08], y: [0.0, 0.16]}
+fluid: {rho: 988.0, nu: 1.0e-6, g: 9.8}
+bodies:
+  - type: rigid
+    shape: {type: rectangle, x: [0.24, 0.28], y: [0.03, 0.07]}
+    motion: {type: sinusoidal, amplitude: [-0.5, 0.0], frequency: 1.0}
+method:
+  refinement: {type: whole_particle}
+  surface: {type: nsd, threshold: 1.0e-2}
+intervals: {coarse: auto, fine: auto, eq23: printed}
+regions:
+  - {type: adaptive, body: 0, distance: 0.02, buffer: 0.005, volume: auto}
+time: {end: 2.0, cfl: 0.2, dt_max: 1.0e-3}
+output: {frame_interval: 0.05}
+diagnostics: {dam_break: true}

@@ -1,0 +1,8 @@
+# VSP-MPS on the moving-obstacle dam break: one static fine rectangle holding the obstacle's
+# whole sweep plus d = 0.02 m (x in [0.06, 0.32] m, y in [0, 0.11] m).
+extends: avsp_obstacle.yaml
+name: vsp_obstacle
+regions:
+  - type: static
+    shape: {type: rectangle, x: [0.06, 0.32], y: [0.0, 0.11]}
+    volume: auto

@@ -1,0 +1,144 @@
+"""Crash-safe checkpoints: the full state of a run, written atomically next to its HDF5 file.
+
+``RUN.checkpoint.h5`` holds every particle array, the time, step and frame counters, the
+random generator of the split/coalesce engine and every component's saved state.  It is written
+to ``RUN.checkpoint.h5.tmp`` and swapped in with ``os.replace``, so a kill at any moment leaves
+the previous checkpoint intact.  At a checkpoint the run also drops the caches that would make
+results depend on when it was taken (the Verlet list, an AMG hierarchy), so a resumed run
+repeats an uninterrupted one step for step.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from mpsframe.state import ParticleState
+
+FORMAT_VERSION = 1
+_WALL = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*(s|sec|min|h)\s*$")
+_UNITS = {"s": 1.0, "sec": 1.0, "min": 60.0, "h": 3600.0}
+
+
+def checkpoint_path(run_path: str | Path) -> Path:
+    run_path = Path(run_path)
+    return run_path.with_name(run_path.stem + ".checkpoint.h5")
+
+
+def parse_interval(value: float | str | None) -> tuple[str, float] | None:
+    """``0.1`` -> ('sim', 0.1) simulated seconds; ``'10min'`` -> ('wall', 600.0)."""
+    if value is None:
+        return None
+    if isinstance(value, int | float):
+        if value <= 0:
+            raise ValueError("must be > 0")
+        return ("sim", float(value))
+    m = _WALL.match(str(value))
+    if not m:
+        raise ValueError(
+            f"{value!r} is neither simulated seconds (e.g. 0.1) nor a wall-clock interval "
+            "such as '30s', '10min', '1h'"
+        )
+    seconds = float(m.group(1)) * _UNITS[m.group(2)]
+    if seconds <= 0:
+        raise ValueError("must be > 0")
+    return ("wall", seconds)
+
+
+@dataclass
+class Checkpoint:
+    """What a resumed run needs."""
+
+    state: ParticleState
+    time: float
+    step: int
+    frames_written: int
+    next_frame_time: float
+    diagnostics_rows: int
+    wall_time: float
+    config: str
+    rng_state: dict[str, Any] | None
+    components: dict[str, Any]
+
+
+def write_checkpoint(path: Path, cp: Checkpoint) -> None:
+    """Write ``cp`` to ``path`` atomically."""
+    tmp = path.with_name(path.name + ".tmp")
+    s = cp.state
+    with h5py.File(tmp, "w") as f:
+        f.attrs["format_version"] = FORMAT_VERSION
+        for key in ("time", "step", "frames_written", "next_frame_time", "diagnostics_rows",
+                    "wall_time", "config"):
+            f.attrs[key] = getattr(cp, key)
+        f.attrs["n"] = s.n
+        f.attrs["next_id"] = s.next_id
+        f.attrs["rng_state"] = json.dumps(cp.rng_state)
+        f.attrs["components"] = json.dumps(cp.components)
+        group = f.create_group("state")
+        for name, arr in s._arrays().items():
+            group.create_dataset(name, data=arr[: s.n])
+        group.attrs["extra"] = json.dumps(sorted(s.extra))
+        f.flush()
+        os.fsync(f.id.get_vfd_handle())
+    os.replace(tmp, path)
+
+
+def read_checkpoint(path: Path) -> Checkpoint:
+    with h5py.File(path, "r", locking=False) as f:
+        n = int(f.attrs["n"])
+        state = ParticleState.allocate(int(n * 1.2) + 16)
+        extra = json.loads(f["state"].attrs["extra"])
+        for name, ds in f["state"].items():
+            data = ds[()]
+            if name in extra:
+                buf = np.zeros((state.capacity, *data.shape[1:]), data.dtype)
+                state.extra[name] = buf
+            else:
+                buf = getattr(state, name)
+            buf[:n] = data
+        state.n = n
+        state.next_id = int(f.attrs["next_id"])
+        return Checkpoint(
+            state=state,
+            time=float(f.attrs["time"]),
+            step=int(f.attrs["step"]),
+            frames_written=int(f.attrs["frames_written"]),
+            next_frame_time=float(f.attrs["next_frame_time"]),
+            diagnostics_rows=int(f.attrs["diagnostics_rows"]),
+            wall_time=float(f.attrs["wall_time"]),
+            config=str(f.attrs["config"]),
+            rng_state=json.loads(f.attrs["rng_state"]),
+            components=json.loads(f.attrs["components"]),
+        )
+
+
+#: Config paths a resumed run may change; everything else must equal the file's.
+RESUMABLE = (("output",), ("time", "end"), ("name",))
+
+
+def first_difference(stored: Any, new: Any, path: tuple = ()) -> tuple[tuple, Any, Any] | None:
+    """The first path where two resolved configs differ (ignoring RESUMABLE paths)."""
+    if any(path[: len(p)] == p for p in RESUMABLE):
+        return None
+    if isinstance(stored, dict) and isinstance(new, dict):
+        for key in sorted(set(stored) | set(new), key=str):
+            diff = first_difference(stored.get(key), new.get(key), (*path, key))
+            if diff is not None:
+                return diff
+        return None
+    if isinstance(stored, list) and isinstance(new, list) and len(stored) == len(new):
+        for i, (a, b) in enumerate(zip(stored, new)):
+            diff = first_difference(a, b, (*path, i))
+            if diff is not None:
+                return diff
+        return None
+    if isinstance(stored, float | int) and isinstance(new, float | int) and stored == new:
+        return None
+    return None if stored == new else (path, stored, new)
