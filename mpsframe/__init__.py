@@ -4,7 +4,7 @@ from mpsframe.hookspecs import hookimpl
 
 __version__ = "0.1.0"
 
-__all__ = ["hookimpl", "__version__", "load_config", "Simulation", "open_run"]
+__all__ = ["hookimpl", "__version__", "load_config", "Simulation", "open_run", "sweep"]
 
 
 def __getattr__(name):
@@ -22,4 +22,10 @@ def __getattr__(name):
         from mpsframe.output.reader import open_run
 
         return open_run
+    if name == "sweep":
+        # the module mpsframe.sweep; calling it calls mpsframe.sweep.sweep (once imported, a
+        # submodule is the package attribute of its name, so the module is made callable)
+        import importlib
+
+        return importlib.import_module("mpsframe.sweep")
     raise AttributeError(name)

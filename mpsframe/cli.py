@@ -241,6 +241,87 @@ def _add_output_commands(sub) -> None:
     p.set_defaults(func=cmd_export)
 
 
+def cmd_sweep(args) -> int:
+    from collections import Counter
+
+    from mpsframe.sweep import RESULTS, SweepError, sweep
+
+    try:
+        rows = sweep(
+            args.sweep,
+            args.output,
+            jobs=args.jobs,
+            dask=args.dask,
+            resume=args.resume,
+            overrides=args.set,
+            progress=not args.quiet,
+        )
+    except SweepError as exc:
+        raise InputError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(
+            f"mpsframe: sweep interrupted; finished points are in {Path(args.output) / RESULTS} "
+            "(continue with --resume)",
+            file=sys.stderr,
+        )
+        return 130
+    counts = Counter(row["status"] for row in rows)
+    print(
+        f"sweep: {len(rows)} points ({counts['ok']} ok, {counts['diverged']} diverged, "
+        f"{counts['failed']} failed) -> {Path(args.output) / RESULTS}"
+    )
+    return EXIT_OK
+
+
+@_output_command
+def cmd_plot_sweep(args) -> int:
+    from mpsframe.plots import plot_sweep_file
+
+    path = plot_sweep_file(args.dir, args.output, args.error, args.cost, args.atlas)
+    print(f"wrote {path}")
+    return EXIT_OK
+
+
+def _add_sweep_commands(sub) -> None:
+    """sweep (run a sweep file) and plot-sweep (its charts)."""
+    p = sub.add_parser("sweep", help="run a sweep file: many points, one results table")
+    p.add_argument("sweep", help="sweep file (YAML)")
+    p.add_argument("-o", "--output", required=True, metavar="DIR", help="results directory")
+    p.add_argument("--jobs", type=int, default=1, help="points run at once (default: 1)")
+    p.add_argument(
+        "--dask",
+        metavar="local|tcp://HOST:PORT",
+        help="run the points on dask (a local cluster of --jobs processes, or a scheduler)",
+    )
+    p.add_argument(
+        "--resume", action="store_true", help="skip the points DIR/results.csv already holds"
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
+        help="override one setting of every point (repeatable)",
+    )
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_sweep)
+    p = sub.add_parser("plot-sweep", help="speed-accuracy chart or stability atlas of a sweep")
+    p.add_argument("dir", help="sweep directory (holding results.csv)")
+    p.add_argument(
+        "-o", "--output", help="PNG or SVG file (default: DIR/speed_accuracy.png or "
+        "DIR/stability_atlas.png)"
+    )
+    p.add_argument("--error", help="metric on the x axis (default: front_rms)")
+    p.add_argument("--cost", help="metric on the log y axis (default: cpu_time)")
+    p.add_argument(
+        "--atlas",
+        nargs=2,
+        metavar=("AXIS1", "AXIS2"),
+        help="draw the stability atlas over two axes instead",
+    )
+    p.set_defaults(func=cmd_plot_sweep)
+
+
 def build_parser() -> argparse.ArgumentParser:
     from mpsframe import __version__
 
@@ -288,6 +369,7 @@ def build_parser() -> argparse.ArgumentParser:
     iv.add_argument("--plot", metavar="FILE", help="draw the feasible region (PNG or SVG)")
     iv.set_defaults(func=cmd_intervals)
     _add_output_commands(sub)
+    _add_sweep_commands(sub)
     return parser
 
 

@@ -324,6 +324,28 @@ class MovingBody(Component):
         return float(max(np.hypot(*self.velocity(t)) for t in np.linspace(t0, t1, 5)))
 
 
+class Metric(Component):
+    """A number computed from a finished run: one column of a sweep's ``results.csv``.
+
+    ``compute(run)`` receives the run as :func:`mpsframe.open_run` returns it (finished,
+    diverged or cut short) and returns a float, NaN when the run lacks what the metric needs
+    (no front, no body).  Metrics are built outside any scene, so ``context`` is None.
+    """
+
+    slot = "metric"
+
+    def __init__(self, params: Params, context: BuildContext | None = None) -> None:
+        super().__init__(params, context)
+
+    def check(self) -> None:
+        """Raise ValueError when the metric cannot be computed at all (e.g. a missing
+        reference file); a sweep calls this once before any of its points runs."""
+
+    @abstractmethod
+    def compute(self, run: Any) -> float:
+        """The metric's value for one opened run."""
+
+
 #: Every slot the core knows, in the order ``mpsframe plugins`` lists them.
 INTERFACES: dict[str, type[Component]] = {
     cls.slot: cls
@@ -338,5 +360,6 @@ INTERFACES: dict[str, type[Component]] = {
         Region,
         AntiClustering,
         MovingBody,
+        Metric,
     )
 }

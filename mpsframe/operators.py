@@ -174,58 +174,6 @@ def pressure_gradient(
 
 
 @njit(cache=True, parallel=True)
-def gradient_of_scalar(
-    pos,
-    phi,
-    vol,
-    kind,
-    rows,
-    indptr,
-    indices,
-    kernel,
-    h,
-    support,
-    value,
-    geometry,
-    needs_minimum,
-    c_grad,
-    out,
-):
-    """grad phi_i for every non-dummy particle (no surface term): for operator tests."""
-    s2 = support * support
-    for q in prange(rows.shape[0]):
-        i = rows[q]
-        out[i, 0] = 0.0
-        out[i, 1] = 0.0
-        if kind[i] == DUMMY:
-            continue
-        ref = phi[i]
-        if needs_minimum:
-            for k in range(indptr[i], indptr[i + 1]):
-                j = indices[k]
-                dx = pos[j, 0] - pos[i, 0]
-                dy = pos[j, 1] - pos[i, 1]
-                if dx * dx + dy * dy < s2 and phi[j] < ref:
-                    ref = phi[j]
-        gx = 0.0
-        gy = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            j = indices[k]
-            dx = pos[j, 0] - pos[i, 0]
-            dy = pos[j, 1] - pos[i, 1]
-            r2 = dx * dx + dy * dy
-            if r2 >= s2 or r2 < _COINCIDENT2:
-                continue
-            r = np.sqrt(r2)
-            g = geometry(r, kernel(r, h), vol[j])
-            v = value(phi[i], phi[j], ref)
-            gx += v * g * dx
-            gy += v * g * dy
-        out[i, 0] = c_grad * gx
-        out[i, 1] = c_grad * gy
-
-
-@njit(cache=True, parallel=True)
 def laplacian_of_scalar(
     pos, phi, vol, kind, rows, indptr, indices, kernel, h, support, pair_weight, c_lap, out
 ):

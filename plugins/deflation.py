@@ -13,7 +13,13 @@ costs one SpMV plus O(n) aggregate sums and an (n_coarse^2) triangular solve.
 from __future__ import annotations
 
 import numpy as np
-from mpsframe_plugins.solvers_common import diagonal_inverse, matvec_dot, residual
+from mpsframe_plugins.solvers_common import (
+    cg_direction,
+    cg_update,
+    diagonal_inverse,
+    matvec_dot,
+    residual,
+)
 from numba import njit, prange
 
 #: An aggregate side of at least the kernel support keeps each row within 3 x 3 aggregates.
@@ -113,25 +119,6 @@ def _deflate(w, agg, nc, az_cols, az_vals, az_len, chol):
     _subtract_az(w, az_cols, az_vals, az_len, e)
 
 
-@njit(cache=True, parallel=True)
-def _step(alpha, p, w, x, r, y, dinv):
-    ry = 0.0
-    rr = 0.0
-    for i in prange(x.shape[0]):
-        x[i] += alpha * p[i]
-        r[i] -= alpha * w[i]
-        y[i] = r[i] * dinv[i]
-        ry += r[i] * y[i]
-        rr += r[i] * r[i]
-    return ry, rr
-
-
-@njit(cache=True, parallel=True)
-def _direction(beta, p, y):
-    for i in prange(p.shape[0]):
-        p[i] = y[i] + beta * p[i]
-
-
 @njit(cache=True)
 def _deflated_cg(
     indptr, indices, data, b, x, tol, maxiter, agg, nc, az_cols, az_vals, az_len, chol
@@ -158,11 +145,11 @@ def _deflated_cg(
             pw = np.dot(p, w)
             if pw <= 0.0:
                 break
-            ry_new, rr = _step(ry / pw, p, w, x, r, y, dinv)
+            ry_new, rr = cg_update(ry / pw, p, w, x, r, y, dinv)
             it += 1
             if np.sqrt(rr) <= tol * bnorm:
                 break
-            _direction(ry_new / ry, p, y)
+            cg_direction(ry_new / ry, p, y)
             ry = ry_new
     # x <- x + Z E^-1 Z^T (b - A x)
     t = np.empty(n)

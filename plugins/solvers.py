@@ -10,8 +10,14 @@ from __future__ import annotations
 
 import numpy as np
 from mpsframe_plugins.deflation import DeflationSpace
-from mpsframe_plugins.solvers_common import diagonal_inverse, matvec_dot, residual
-from numba import njit, prange
+from mpsframe_plugins.solvers_common import (
+    cg_direction,
+    cg_update,
+    diagonal_inverse,
+    matvec_dot,
+    residual,
+)
+from numba import njit
 from pydantic import Field
 
 from mpsframe import hookimpl
@@ -22,25 +28,6 @@ class IterativeParams(Params):
     tol: float = Field(1e-8, gt=0, lt=1, description="relative residual ||b - Ax|| / ||b||")
     maxiter: int = Field(5000, gt=0, description="iteration limit per solve")
     warm_start: bool = Field(True, description="start from the previous step's pressure")
-
-
-@njit(cache=True, parallel=True)
-def _update(alpha, p, q, x, r, z, dinv):
-    rz = 0.0
-    rr = 0.0
-    for i in prange(x.shape[0]):
-        x[i] += alpha * p[i]
-        r[i] -= alpha * q[i]
-        z[i] = r[i] * dinv[i]
-        rz += r[i] * z[i]
-        rr += r[i] * r[i]
-    return rz, rr
-
-
-@njit(cache=True, parallel=True)
-def _new_direction(beta, p, z):
-    for i in prange(p.shape[0]):
-        p[i] = z[i] + beta * p[i]
 
 
 @njit(cache=True)
@@ -69,11 +56,11 @@ def jacobi_pcg(indptr, indices, data, b, x, tol, maxiter):
         if pq <= 0.0:
             break
         alpha = rz / pq
-        rz_new, rr = _update(alpha, p, q, x, r, z, dinv)
+        rz_new, rr = cg_update(alpha, p, q, x, r, z, dinv)
         it += 1
         if np.sqrt(rr) <= tol * bnorm:
             break
-        _new_direction(rz_new / rz, p, z)
+        cg_direction(rz_new / rz, p, z)
         rz = rz_new
     return it, np.sqrt(rr) / bnorm
 

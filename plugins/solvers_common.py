@@ -43,3 +43,24 @@ def matvec_dot(indptr, indices, data, p, q):
         q[i] = s
         pq += p[i] * s
     return pq
+
+
+@njit(cache=True, parallel=True)
+def cg_update(alpha, p, q, x, r, z, dinv):
+    """x += alpha p, r -= alpha q, z = M^-1 r (Jacobi); returns (r . z, r . r)."""
+    rz = 0.0
+    rr = 0.0
+    for i in prange(x.shape[0]):
+        x[i] += alpha * p[i]
+        r[i] -= alpha * q[i]
+        z[i] = r[i] * dinv[i]
+        rz += r[i] * z[i]
+        rr += r[i] * r[i]
+    return rz, rr
+
+
+@njit(cache=True, parallel=True)
+def cg_direction(beta, p, z):
+    """p = z + beta p."""
+    for i in prange(p.shape[0]):
+        p[i] = z[i] + beta * p[i]

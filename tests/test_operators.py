@@ -7,7 +7,19 @@ import pytest
 from conftest import cloud_state, hex_lattice, make_component, neighbours_of, square_lattice
 
 from mpsframe.normalisation import operator_constants
-from mpsframe.operators import gradient_of_scalar, laplacian_of_scalar, number_density
+from mpsframe.operators import laplacian_of_scalar, number_density, pressure_gradient
+
+
+def apply_gradient(state, nb, kernel, model, constants, phi):
+    """The core's pressure-gradient loop on a field phi (no surface terms)."""
+    n = state.n
+    out, solid, surface = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))
+    pressure_gradient(
+        state.position, phi, state.volume, state.kind, nb.fluid_rows, nb.indptr, nb.indices,
+        kernel.weight, kernel.h, kernel.support, model.value, model.geometry,
+        model.needs_minimum, constants.c_grad, np.zeros(n, np.bool_), 0.0, out, solid, surface,
+    )  # fmt: skip
+    return out
 
 
 def _operators(rule="lattice", kernel="cubic_spline", gradient="momentum_conserving"):
@@ -37,24 +49,7 @@ def _evaluate(points, phi, rule="lattice", kernel="cubic_spline", gradient="mome
         self_w,
         nd,
     )
-    grad = np.zeros((n, 2))
-    gradient_of_scalar(
-        state.position,
-        phi,
-        state.volume,
-        state.kind,
-        nb.rows,
-        nb.indptr,
-        nb.indices,
-        k.weight,
-        k.h,
-        k.support,
-        g.value,
-        g.geometry,
-        g.needs_minimum,
-        c.c_grad,
-        grad,
-    )
+    grad = apply_gradient(state, nb, k, g, c, phi)
     lp = np.zeros(n)
     laplacian_of_scalar(
         state.position,
@@ -145,24 +140,7 @@ def test_pair_part_of_eq9_conserves_momentum_for_any_cloud_and_pressure():
     state = cloud_state(pts, np.sqrt(vol))
     nb = neighbours_of(state, k.support)
     p = rng.normal(0, 1e3, 600)
-    grad = np.zeros((600, 2))
-    gradient_of_scalar(
-        state.position,
-        p,
-        state.volume,
-        state.kind,
-        nb.rows,
-        nb.indptr,
-        nb.indices,
-        k.weight,
-        k.h,
-        k.support,
-        g.value,
-        g.geometry,
-        g.needs_minimum,
-        c.c_grad,
-        grad,
-    )
+    grad = apply_gradient(state, nb, k, g, c, p)
     total = (state.volume[:600, None] * grad).sum(axis=0)
     scale = (state.volume[:600, None] * np.abs(grad)).sum()
     assert np.abs(total).max() < 1e-13 * scale

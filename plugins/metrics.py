@@ -1,0 +1,238 @@
+"""Built-in metrics: numbers computed from a finished run, the columns of a sweep's results.
+
+Each reads the run through :func:`mpsframe.open_run` (its attributes, config and per-step
+diagnostics) and returns NaN when the run lacks what it needs.  Formulas: docs/ablation.md.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+from pydantic import Field, field_validator
+
+from mpsframe import hookimpl
+from mpsframe.interfaces import Metric, Params
+from mpsframe.reference import front_rms
+
+NAN = float("nan")
+
+
+def _diagnostic(run, name: str) -> np.ndarray | None:
+    """One diagnostics column, or None when the run did not record it (or took no step)."""
+    value = run.diagnostics.get(name)
+    if value is None or len(value) == 0:
+        return None
+    return np.asarray(value)
+
+
+def _column_scale(config: dict) -> tuple[float, float]:
+    """Width L of the first fluid block and gravity g (the dam-break scales)."""
+    x0, x1 = config["scene"]["fluid"][0]["x"]
+    return float(x1) - float(x0), float(config["fluid"]["g"])
+
+
+class FrontParams(Params):
+    shift: float = Field(
+        0.0, description="delay of the simulation in T = t sqrt(2g/L) (0.2: the gate's opening)"
+    )
+
+
+class FrontRMS(Metric):
+    """Relative RMS of the front Z = x/L against Martin & Moyce for 0 < T <= 2.5."""
+
+    name = "front_rms"
+    summary = "relative RMS of the dam-break front against Martin & Moyce (1952)"
+    Params = FrontParams
+
+    def compute(self, run) -> float:
+        time, front = _diagnostic(run, "time"), _diagnostic(run, "front_position")
+        if time is None or front is None:
+            return NAN
+        ok = np.isfinite(front)
+        if not ok.any():
+            return NAN
+        width, g = _column_scale(run.config)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # no experimental point in range
+            return float(front_rms(time[ok], front[ok], width, g, shift=self.params.shift))
+
+
+class CpuTime(Metric):
+    """The run's wall time (s), as the run file records it."""
+
+    name = "cpu_time"
+    summary = "wall time of the run (s, run attribute wall_time)"
+
+    def compute(self, run) -> float:
+        return float(run.attrs.get("wall_time", NAN))
+
+
+class ParticleSteps(Metric):
+    """Sum over the steps of the particle count: the work a run did."""
+
+    name = "particle_steps"
+    summary = "sum of n_particles over the steps"
+
+    def compute(self, run) -> float:
+        n = _diagnostic(run, "n_particles")
+        return 0.0 if n is None else float(n.sum())
+
+
+class MeanParticles(Metric):
+    name = "mean_particles"
+    summary = "mean particle count over the steps"
+
+    def compute(self, run) -> float:
+        n = _diagnostic(run, "n_particles")
+        return NAN if n is None else float(n.mean())
+
+
+class MaxParticles(Metric):
+    name = "max_particles"
+    summary = "largest particle count of any step"
+
+    def compute(self, run) -> float:
+        n = _diagnostic(run, "n_particles")
+        return NAN if n is None else float(n.max())
+
+
+class VolumeDrift(Metric):
+    """max |V - V0| / V0 of the fluid volume, V0 the scene's fluid area."""
+
+    name = "volume_drift"
+    summary = "max |V - V0| / V0 of the fluid volume"
+
+    def compute(self, run) -> float:
+        volume = _diagnostic(run, "fluid_volume")
+        if volume is None:
+            return NAN
+        v0 = float(run.attrs.get("fluid_area") or volume[0])
+        return float(np.abs(volume - v0).max() / v0)
+
+
+class MomentumBudgetError(Metric):
+    """How far the fluid's momentum misses its budget, step to step.
+
+    p_k against p_{k-1} + dt m g + wall impulse + surface impulse (m = rho V, g = (0, -g)),
+    the largest miss over the run divided by the largest |p| component.
+    """
+
+    name = "momentum_budget_error"
+    summary = "max |p_k - (p_{k-1} + dt m g + wall + surface impulse)| / max |p|"
+
+    def compute(self, run) -> float:
+        names = ("momentum", "dt", "fluid_volume", "wall_impulse", "surface_impulse")
+        d = {name: _diagnostic(run, name) for name in names}
+        if any(v is None for v in d.values()) or len(d["momentum"]) < 2:
+            return NAN
+        rho, g = float(run.config["fluid"]["rho"]), float(run.config["fluid"]["g"])
+        p = d["momentum"]
+        gravity = (d["dt"] * rho * d["fluid_volume"])[:, None] * np.array([0.0, -g])
+        predicted = p[:-1] + (gravity + d["wall_impulse"] + d["surface_impulse"])[1:]
+        scale = float(np.abs(p).max())
+        if scale == 0.0:
+            return NAN
+        return float(np.abs(predicted - p[1:]).max() / scale)
+
+
+class TimeToDivergence(Metric):
+    name = "time_to_divergence"
+    summary = "simulated time (s) at which the run diverged; NaN if it did not"
+
+    def compute(self, run) -> float:
+        if run.status != "diverged":
+            return NAN
+        end = run.attrs.get("end_time")
+        if end is None:
+            time = _diagnostic(run, "time")
+            end = NAN if time is None else time[-1]
+        return float(end)
+
+
+class MaxVelocity(Metric):
+    name = "max_velocity"
+    summary = "largest fluid speed of any step (m/s)"
+
+    def compute(self, run) -> float:
+        u = _diagnostic(run, "max_velocity")
+        return NAN if u is None else float(u.max())
+
+
+class DiametersFinal(Metric):
+    name = "n_diameters_final"
+    summary = "distinct fluid diameters at the last step (1 for a single resolution)"
+
+    def compute(self, run) -> float:
+        n = _diagnostic(run, "n_diameters")
+        return 1.0 if n is None else float(n[-1])
+
+
+class BodyForceParams(Params):
+    reference: str = Field(
+        description="run file with the reference body force (relative to the current "
+        "directory; stored absolute)"
+    )
+
+    @field_validator("reference")
+    @classmethod
+    def _absolute(cls, v: str) -> str:
+        return str(Path(v).expanduser().resolve())
+
+
+class BodyForceError(Metric):
+    """RMS of (F - F_ref) over RMS of F_ref, F the force on body 0 interpolated on the
+    reference's times (those inside the run's time range)."""
+
+    name = "body_force_error"
+    summary = "RMS of the body-force difference to a reference run over the reference's RMS"
+    Params = BodyForceParams
+
+    def check(self) -> None:
+        from mpsframe.output.summary import OutputError, open_checked
+
+        try:
+            with open_checked(self.params.reference) as ref:
+                if _diagnostic(ref, "body_force") is None:
+                    raise ValueError(f"reference {ref.path} has no body_force diagnostic")
+        except OutputError as exc:
+            raise ValueError(f"reference: {exc}") from None
+
+    def compute(self, run) -> float:
+        from mpsframe.output.reader import open_run
+
+        time, force = _diagnostic(run, "time"), _diagnostic(run, "body_force")
+        if time is None or force is None:
+            return NAN
+        with open_run(self.params.reference) as ref:
+            t_ref, f_ref = _diagnostic(ref, "time"), _diagnostic(ref, "body_force")
+        if t_ref is None or f_ref is None:
+            return NAN
+        inside = (t_ref >= time[0]) & (t_ref <= time[-1])
+        if not inside.any():
+            return NAN
+        t_ref, f_ref = t_ref[inside], f_ref[inside]
+        f = np.column_stack([np.interp(t_ref, time, force[:, k]) for k in range(2)])
+        ref_rms = math.sqrt(float(np.mean(np.sum(f_ref**2, axis=1))))
+        if ref_rms == 0.0:
+            return NAN
+        return math.sqrt(float(np.mean(np.sum((f - f_ref) ** 2, axis=1)))) / ref_rms
+
+
+@hookimpl
+def mpsframe_register_components():
+    return [
+        FrontRMS,
+        CpuTime,
+        ParticleSteps,
+        MeanParticles,
+        MaxParticles,
+        VolumeDrift,
+        MomentumBudgetError,
+        TimeToDivergence,
+        MaxVelocity,
+        DiametersFinal,
+        BodyForceError,
+    ]
