@@ -43,6 +43,28 @@ def bare_pass_time(state, neighbours, repeats: int = 30) -> float:
     return best
 
 
+def cpu_counters() -> dict:
+    """Machine-wide CPU time [s] by state (/proc/stat), plus this process's CPU time."""
+    out = {"process": time.process_time()}
+    with contextlib.suppress(OSError):
+        fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]
+        tick = os.sysconf("SC_CLK_TCK")
+        names = ("user", "nice", "system", "idle", "iowait", "irq", "softirq", "steal")
+        out.update({k: int(v) / tick for k, v in zip(names, fields, strict=False)})
+    return out
+
+
+def cpu_usage(before: dict, after: dict, wall: float) -> dict:
+    """Over an interval: cores busy in this process, machine-wide busy cores, steal [s]."""
+    d = {k: after[k] - before[k] for k in before if k in after}
+    busy = sum(d.get(k, 0.0) for k in ("user", "nice", "system", "irq", "softirq"))
+    return {
+        "process_cores": d["process"] / wall,
+        "machine_busy_cores": busy / wall,
+        "steal_s": d.get("steal", 0.0),
+    }
+
+
 def cpu_model() -> str:
     with contextlib.suppress(OSError):
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -66,6 +88,27 @@ def git_commit() -> str:
         return ""
 
 
+_START_COMMIT = git_commit()
+
+
+def code_info() -> dict:
+    """Which code runs: the mpsframe and plugin packages imported, and their commit.
+
+    Runs from an exported snapshot (``git archive <commit> mpsframe plugins`` first on
+    PYTHONPATH, as docs/validation.md does) set ``MPSFRAME_CODE_COMMIT`` to that commit;
+    otherwise the commit is that of the working tree when the script started.
+    """
+    import mpsframe_plugins
+
+    import mpsframe
+
+    return {
+        "commit": os.environ.get("MPSFRAME_CODE_COMMIT") or _START_COMMIT,
+        "mpsframe": str(Path(mpsframe.__file__).parent),
+        "mpsframe_plugins": str(Path(mpsframe_plugins.__file__).parent),
+    }
+
+
 def machine_info() -> dict:
     """CPU, cores, software versions and numba's threading (call after a parallel kernel ran)."""
     import numba
@@ -84,7 +127,7 @@ def machine_info() -> dict:
         "NUMBA_NUM_THREADS": os.environ.get("NUMBA_NUM_THREADS"),
         "threading_layer": None,
         "numba_cache_dir": numba.config.CACHE_DIR or "(next to the sources)",
-        "commit": git_commit(),
+        **code_info(),
         "load_average_at_end": os.getloadavg(),
     }
     with contextlib.suppress(ImportError):

@@ -12,7 +12,9 @@ only, the time by phase (the rest of the wall time is output: frames, diagnostic
 PPE iterations per step, neighbour-list builds, and the ratio of the step time to one bare
 numba pass over the neighbour list (a floor for any neighbour-based method).  The bare pass is
 timed (best of 30) every 0.05 s of simulated time during the run, since the list shrinks as
-the column collapses; that probe time is excluded from the reported wall time.  The front
+the column collapses; that probe time is excluded from the reported wall time.  ``cpu``
+records how many cores the process kept busy, how many the whole machine did (another job
+shows as machine > process) and the hypervisor's steal time during the run.  The front
 error against Martin & Moyce (relative RMS for T <= 2.5, raw and with the 0.2 shift of
 docs/validation.md) is recorded too, for the speed-accuracy chart.
 """
@@ -30,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import ROOT, bare_pass_time, machine_info  # noqa: E402
+from _common import ROOT, bare_pass_time, cpu_counters, cpu_usage, machine_info  # noqa: E402
 
 import mpsframe  # noqa: E402
 from mpsframe.reference import best_front_shift, front_rms  # noqa: E402
@@ -78,7 +80,9 @@ def measure(config_path: Path, end: float, overrides: list[str], workdir: Path) 
     sim = mpsframe.Simulation(config, output=workdir / "run.h5", overwrite=True)
     probe = BarePassProbe()
     sim.add_callback(probe, TimeInterval(0.05))
+    before = cpu_counters()
     result = sim.run()
+    usage = cpu_usage(before, cpu_counters(), result.wall_time)
     with mpsframe.open_run(result.path) as run:
         d = run.diagnostics
     steps = result.steps
@@ -116,6 +120,7 @@ def measure(config_path: Path, end: float, overrides: list[str], workdir: Path) 
         "bare_pass_samples": len(bare),
         "step_over_bare_pass": step_time / float(bare.mean()),
         **front_errors(d, width, config.fluid.g),
+        "cpu": usage,
     }
 
 

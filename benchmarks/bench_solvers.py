@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import ROOT, machine_info  # noqa: E402
+from _common import ROOT, cpu_counters, cpu_usage, machine_info  # noqa: E402
 
 import mpsframe  # noqa: E402
 import mpsframe.simulation as simulation_module  # noqa: E402
@@ -50,6 +50,8 @@ SOLVERS = [
     ("cg, deflation 6 l0 (default)", "cg", {"tol": TOL, "deflation_cell": 6.0}, "plain"),
     ("cg, deflation 8 l0", "cg", {"tol": TOL, "deflation_cell": 8.0}, "plain"),
     ("cg, deflation 10 l0", "cg", {"tol": TOL, "deflation_cell": 10.0}, "plain"),
+    ("cg, deflation 6 l0, cold start (x0 = 0)", "cg", {"tol": TOL, "warm_start": False}, "plain"),
+    ("cg, deflation 6 l0, tol 1e-6", "cg", {"tol": 1e-6}, "plain"),
     ("cg, Jacobi only (deflation: false)", "cg", {"tol": TOL, "deflation": False}, "plain"),
     ("bicgstab (scipy, Jacobi)", "bicgstab", {"tol": TOL}, "plain"),
     ("amg, fresh hierarchy", "amg", {"tol": TOL}, "plain"),
@@ -235,7 +237,9 @@ def whole_runs(end: float, workdir: Path) -> dict:
         mpsframe.Simulation(warm, output=workdir / "warm.h5", overwrite=True).run()
         config = mpsframe.load_config(path, [f"time.end={end}"])
         sim = mpsframe.Simulation(config, output=workdir / "run.h5", overwrite=True)
+        before = cpu_counters()
         result = sim.run()
+        usage = cpu_usage(before, cpu_counters(), result.wall_time)
         with mpsframe.open_run(result.path) as run:
             d = run.diagnostics
         steps = result.steps
@@ -258,6 +262,7 @@ def whole_runs(end: float, workdir: Path) -> dict:
             front_diff_vs_default_l0=(front - reference_front) / config.scene.l0,
             max_pressure=float(np.max(d["max_pressure"])),
             amg_setups=getattr(sim.method.pressure, "setups", None),
+            cpu=usage,
         )
         out[label] = res
         print(
@@ -271,7 +276,11 @@ def whole_runs(end: float, workdir: Path) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--no-runs", action="store_true", help="skip the whole runs")
+    ap.add_argument(
+        "--no-runs",
+        action="store_true",
+        help="skip the whole runs (keeping those already in the output file, if any)",
+    )
     ap.add_argument("--end", type=float, default=0.3, help="end time of the whole runs")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--config", default=str(CONFIG), help="scene of the captured systems")
@@ -284,11 +293,17 @@ def main() -> None:
         "captured_config": str(config_path.relative_to(ROOT)),
         "captured": solver_study(config_path, targets, args.repeats),
     }
+    out = Path(args.output)
     if not args.no_runs:
         with tempfile.TemporaryDirectory() as tmp:
             results["runs"] = whole_runs(args.end, Path(tmp))
+            results["runs_machine"] = machine_info()
+    elif out.exists():
+        previous = json.loads(out.read_text())
+        for key in ("runs", "runs_machine"):
+            if key in previous:
+                results[key] = previous[key]
     results["machine"] = machine_info()
-    out = Path(args.output)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=2))
     print(f"wrote {out}")

@@ -242,10 +242,18 @@ def _add_output_commands(sub) -> None:
 
 
 def cmd_sweep(args) -> int:
+    import signal
     from collections import Counter
 
     from mpsframe.sweep import RESULTS, SweepError, sweep
 
+    def terminated(signum, frame):  # `kill PID` stops the workers too, like Ctrl-C
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, terminated)
+    except ValueError:  # not the main thread
+        previous = None
     try:
         rows = sweep(
             args.sweep,
@@ -265,6 +273,9 @@ def cmd_sweep(args) -> int:
             file=sys.stderr,
         )
         return 130
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
     counts = Counter(row["status"] for row in rows)
     print(
         f"sweep: {len(rows)} points ({counts['ok']} ok, {counts['diverged']} diverged, "

@@ -15,6 +15,7 @@ on bad input.
 
 from __future__ import annotations
 
+import difflib
 import shutil
 from collections.abc import Sequence
 from pathlib import Path
@@ -445,7 +446,13 @@ def _check_axis(name: str, results) -> str:
         return tails[0]
     if not results.axes:
         raise OutputError(f"{results.path} has no axes: the atlas needs two")
-    raise OutputError(f"unknown axis {name!r}: {unknown_name_message(name, results.axes)}")
+    message = unknown_name_message(name, results.axes)
+    if "did you mean" not in message:  # try the last parts of the paths (gama -> gamma)
+        by_tail = {a.rsplit(".", 1)[-1]: a for a in results.axes}
+        close = difflib.get_close_matches(name, list(by_tail), n=1)
+        if close:
+            message += f" (did you mean {by_tail[close[0]]!r}?)"
+    raise OutputError(f"unknown axis {name!r}: {message}")
 
 
 def _short(path: str) -> str:

@@ -24,6 +24,7 @@ points that were in flight.  Details: docs/ablation.md.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import csv
 import hashlib
@@ -162,9 +163,9 @@ def _parts(key: str, where: str) -> list[str]:
     return parts
 
 
-def _overlap(a: list[str], b: list[str]) -> bool:
-    n = min(len(a), len(b))
-    return a[:n] == b[:n]
+def _within(path: list[str], section: list[str]) -> bool:
+    """``path`` is ``section`` or lies inside it."""
+    return path[: len(section)] == section
 
 
 def _text(value: Any) -> str:
@@ -306,9 +307,9 @@ def load_sweep(path: str | Path, overrides: list[str] | None = None, registry=No
         key = ".".join(parts)
         over.pop(key, None)
         over[key] = value
-    for key in over:
+    for key in over:  # applied before the axes, which would overwrite them
         for axis, parts in axis_parts.items():
-            if _overlap(key.split("."), parts):
+            if _within(key.split("."), parts):
                 raise ConfigError(
                     key, f"is swept by the axis {axis!r}: give its values in axes, not as override"
                 )
@@ -494,9 +495,24 @@ def _run_pool(tasks: list[Task], jobs: int, report: Report) -> None:
                 inflight.clear()
                 pool.shutdown(wait=True, cancel_futures=True)
                 pool = None
+    except BaseException:  # interrupted: the points in flight are lost, stop their workers
+        if pool is not None:
+            _terminate_workers(pool)
+        raise
     finally:
         if pool is not None:
-            pool.shutdown(wait=not inflight, cancel_futures=True)
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _terminate_workers(pool) -> None:
+    """Kill a process pool's workers (``terminate_workers`` from Python 3.14 on)."""
+    terminate = getattr(pool, "terminate_workers", None)
+    if terminate is not None:
+        terminate()
+        return
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        if process.is_alive():
+            process.terminate()
 
 
 def dask_available() -> bool:
@@ -507,26 +523,27 @@ def dask_available() -> bool:
     )
 
 
-def _run_dask(tasks: list[Task], address: str, jobs: int, report: Report) -> None:
-    """The same worker function on a dask cluster: a local one (``jobs`` worker processes of
-    one thread) or the scheduler at ``address``."""
+@contextlib.contextmanager
+def _dask_client(address: str, jobs: int):
+    """A dask client: on a local cluster (``jobs`` worker processes of one thread each) or
+    connected to the scheduler at ``address``; closed (and the cluster shut down) on exit."""
     import logging
-    import uuid
 
-    from dask.distributed import Client, LocalCluster, as_completed
+    from dask.distributed import Client, LocalCluster
 
-    cluster = None
-    try:
+    with contextlib.ExitStack() as stack:
         if address == "local":
-            cluster = LocalCluster(
-                n_workers=jobs,
-                threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=None,
-                silence_logs=logging.ERROR,
+            cluster = stack.enter_context(
+                LocalCluster(
+                    n_workers=jobs,
+                    threads_per_worker=1,
+                    processes=True,
+                    host="127.0.0.1",
+                    dashboard_address="127.0.0.1:0",  # loopback, a free port
+                    silence_logs=logging.ERROR,
+                )
             )
-            client = Client(cluster)
+            client = stack.enter_context(Client(cluster))
         else:
             try:
                 client = Client(address, timeout="10s")
@@ -534,18 +551,22 @@ def _run_dask(tasks: list[Task], address: str, jobs: int, report: Report) -> Non
                 raise SweepError(
                     f"cannot connect to the dask scheduler {address}: {_one_line(exc)}"
                 ) from None
-    except Exception:
-        if cluster is not None:
-            cluster.close()
-        raise
+            stack.enter_context(client)
+        yield client
+
+
+def _run_dask(tasks: list[Task], client, report: Report) -> None:
+    """The same worker function, submitted to a dask client."""
+    import uuid
+
+    from dask.distributed import as_completed
+
     tag = uuid.uuid4().hex[:8]
+    futures = {
+        client.submit(run_point, *args, key=f"mpsframe-{point.point_id}-{tag}", pure=False): point
+        for point, args in tasks
+    }
     try:
-        futures = {
-            client.submit(
-                run_point, *args, key=f"mpsframe-{point.point_id}-{tag}", pure=False
-            ): point
-            for point, args in tasks
-        }
         for future in as_completed(futures):
             point = futures[future]
             try:
@@ -554,9 +575,7 @@ def _run_dask(tasks: list[Task], address: str, jobs: int, report: Report) -> Non
                 result = _failed(_one_line(exc))
             report(point, result)
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        client.cancel(list(futures))
 
 
 # --- the results table ----------------------------------------------------------------------
@@ -699,6 +718,8 @@ def sweep(
     out = Path(out_dir)
     results_path = out / RESULTS
     done: set[tuple[str, int]] = set()
+    if results_path.is_file() and results_path.stat().st_size == 0:
+        results_path.unlink()  # killed before its header was written
     if results_path.exists():
         if not resume:
             raise SweepError(
@@ -713,11 +734,6 @@ def sweep(
             )
         _trim_partial_line(results_path)
         done = {(r["config_hash"], r["repeat"]) for r in read_results(results_path).rows}
-    (out / RUNS).mkdir(parents=True, exist_ok=True)
-    (out / SPEC).write_text(
-        f"# resolved from {plan.path} by mpsframe sweep\n"
-        + yaml.safe_dump(plan.resolved_spec(), sort_keys=False)
-    )
     todo = [p for p in plan.points if (p.config_hash, p.repeat) not in done]
     threads = max(1, (os.cpu_count() or 1) // jobs)
     tasks: list[Task] = []
@@ -728,17 +744,38 @@ def sweep(
         config.setdefault("output", {})["path"] = str(run_file)
         tasks.append((point, (config, str(run_file), plan.metrics, threads)))
 
+    with contextlib.ExitStack() as stack:
+        # connect (or start the local cluster) before writing anything
+        client = stack.enter_context(_dask_client(dask, jobs)) if dask and tasks else None
+        try:
+            (out / RUNS).mkdir(parents=True, exist_ok=True)
+            (out / SPEC).write_text(
+                f"# resolved from {plan.path} by mpsframe sweep\n"
+                + yaml.safe_dump(plan.resolved_spec(), sort_keys=False)
+            )
+        except OSError as exc:
+            raise SweepError(f"cannot write to {out}: {exc.strerror or exc}") from None
+        _run_points(plan, tasks, results_path, jobs, client, progress)
+    by_key = {(r["config_hash"], r["repeat"]): r for r in read_results(results_path).rows}
+    return [by_key[k] for k in ((p.config_hash, p.repeat) for p in plan.points) if k in by_key]
+
+
+def _run_points(
+    plan: SweepPlan, tasks: list[Task], results_path: Path, jobs: int, client, progress: bool
+) -> None:
+    """Run the tasks, appending (and flushing) one row to results.csv per finished point."""
     from tqdm import tqdm
 
     bar = tqdm(total=len(tasks), unit="point", desc="sweep", disable=not progress, file=sys.stderr)
-    if progress:
-        notes = []
-        if len(plan.points) > len(todo):
-            notes.append(f"{len(plan.points) - len(todo)} point(s) already in {results_path}")
-        if plan.duplicates:
-            notes.append(f"{plan.duplicates} point(s) identical to others (a variant pins an axis)")
-        for note in notes:
-            bar.write(f"note: {note}", file=sys.stderr)
+    skipped = len(plan.points) - len(tasks)
+    if progress and skipped:
+        bar.write(f"note: {skipped} point(s) already in {results_path}", file=sys.stderr)
+    if progress and plan.duplicates:
+        bar.write(
+            f"note: {plan.duplicates} point(s) identical to others (a variant pins an axis), "
+            "run once",
+            file=sys.stderr,
+        )
     new = not results_path.exists()
     with results_path.open("a", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=plan.columns)
@@ -758,14 +795,12 @@ def sweep(
         try:
             if not tasks:
                 pass
-            elif dask is None:
+            elif client is None:
                 _run_pool(tasks, jobs, report)
             else:
-                _run_dask(tasks, dask, jobs, report)
+                _run_dask(tasks, client, report)
         finally:
             bar.close()
-    by_key = {(r["config_hash"], r["repeat"]): r for r in read_results(results_path).rows}
-    return [by_key[k] for k in ((p.config_hash, p.repeat) for p in plan.points) if k in by_key]
 
 
 class _SweepModule(types.ModuleType):

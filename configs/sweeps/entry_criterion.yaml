@@ -1,0 +1,17 @@
+# The entry criterion of the VSP dam break (configs/vsp_dam_break.yaml: coarse l0 = 5 mm, a
+# static fine region over the right half, to 5 s): centre of mass (the paper's previous
+# algorithm) against whole particle (AVSP-MPS).  The front against Martin & Moyce raw and
+# with the simulation delayed by 0.2 in T; how many diameters remain at the end (more than 2
+# means split daughters merged into odd sizes); cost.
+#
+#   mpsframe sweep configs/sweeps/entry_criterion.yaml -o sweeps/entry_criterion --jobs 2
+base: ../vsp_dam_break.yaml
+variants:
+  com: {method.refinement.type: center_of_mass}
+  whole: {method.refinement.type: whole_particle}
+metrics:
+  - {type: front_rms, shift: 0.0}
+  - {type: front_rms, shift: 0.2}
+  - n_diameters_final
+  - cpu_time
+  - mean_particles

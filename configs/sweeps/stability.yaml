@@ -1,0 +1,31 @@
+# Stability atlas of the L/20 dam break (configs/dam_break_l20.yaml) to 3 s: Courant number x
+# PND source weight gamma, for the default method, the classic gradient + classic surface,
+# and no collision step.
+#
+# time.dt_max is raised from 1e-3 to 5e-3 s: with 1e-3 every cfl above ~0.4 gives the same
+# steps (dt_max binds before the Courant limit at the ~3 m/s of the splash) and the cfl axis
+# would stop meaning anything.  Frames every 0.1 s keep the 63 run files small.
+#
+# 63 points.  An L/20 run to 3 s takes ~45-60 s single-threaded at cfl 0.2 and its cost goes
+# as 1/cfl; diverged points stop early.  Sized for about an hour on 2 cores:
+#
+#   NUMBA_NUM_THREADS=1 mpsframe sweep configs/sweeps/stability.yaml -o sweeps/stability --jobs 2
+#   mpsframe plot-sweep sweeps/stability --atlas time.cfl method.ppe.gamma
+#   mpsframe plot-sweep sweeps/stability            # front_rms against cpu_time
+base: ../dam_break_l20.yaml
+overrides:
+  time.end: 3.0
+  time.dt_max: 5.0e-3
+  output.frame_interval: 0.1
+axes:
+  time.cfl: [0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0]
+  method.ppe.gamma: [0.0, 0.008, 0.03]
+variants:
+  default: {}
+  classic: {method.gradient.type: classic, method.surface.type: classic}
+  no_collision: {method.collision.type: none}
+metrics:
+  - time_to_divergence
+  - front_rms
+  - cpu_time
+  - max_velocity

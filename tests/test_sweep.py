@@ -1,0 +1,459 @@
+"""Sweeps: validation before anything runs, the process pool and dask give the same table,
+resume, diverged and failed points as results, the shipped sweep files, metrics and charts."""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import shutil
+from pathlib import Path
+from types import SimpleNamespace
+
+import h5py
+import numpy as np
+import pytest
+import yaml
+from conftest import CONFIGS
+
+import mpsframe
+from mpsframe.cli import main
+from mpsframe.config import ConfigError, load_config
+from mpsframe.reference import front_rms
+from mpsframe.sweep import build_metric, config_hash, load_sweep, read_results
+
+SWEEPS = CONFIGS / "sweeps"
+METRICS = ["front_rms", "cpu_time", "particle_steps"]
+TIMING = {"wall_time", "cpu_time"}
+
+
+def _write_sweep(directory: Path, name: str = "tiny.yaml", **spec) -> Path:
+    """A sweep file on dam_break_l20 to 0.02 s, its base given relative to the file."""
+    data = {
+        "base": os.path.relpath(CONFIGS / "dam_break_l20.yaml", directory),
+        "overrides": {"time.end": 0.02, "output.frame_interval": 0.01},
+        "axes": {"time.cfl": [0.1, 0.2], "method.ppe.gamma": [0.0, 0.008]},
+        "metrics": METRICS,
+    }
+    data.update(spec)
+    path = directory / name
+    directory.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def _table(out: Path) -> dict[str, dict[str, str]]:
+    """results.csv by point id, timing columns left out."""
+    with (out / "results.csv").open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    return {r["point_id"]: {k: v for k, v in r.items() if k not in TIMING} for r in rows}
+
+
+def _cli(capsys, *argv):
+    rc = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    """The 2 x 2 sweep run on the process pool with two jobs (through the Python API)."""
+    tmp = tmp_path_factory.mktemp("sweep")
+    path = _write_sweep(tmp / "spec")
+    out = tmp / "pool"
+    rows = mpsframe.sweep(path, out, jobs=2)
+    return SimpleNamespace(path=path, out=out, rows=rows, tmp=tmp)
+
+
+# --- running ----------------------------------------------------------------------------------
+
+
+def test_process_pool_writes_one_row_and_one_run_per_point(tiny):
+    assert len(tiny.rows) == 4
+    assert {r["status"] for r in tiny.rows} == {"ok"}
+    assert {(r["time.cfl"], r["method.ppe.gamma"]) for r in tiny.rows} == {
+        (0.1, 0.0), (0.1, 0.008), (0.2, 0.0), (0.2, 0.008)
+    }  # fmt: skip
+    with (tiny.out / "results.csv").open(newline="") as fh:
+        header = next(csv.reader(fh))
+    assert header == [
+        "point_id", "config_hash", "repeat", "variant", "time.cfl", "method.ppe.gamma",
+        "status", "message", *METRICS, "wall_time",
+    ]  # fmt: skip
+    for row in tiny.rows:
+        assert row["point_id"].endswith("-" + row["config_hash"][:10])
+        assert len(row["config_hash"]) == 64 and row["repeat"] == 0 and row["variant"] == ""
+        assert all(math.isfinite(row[m]) for m in METRICS)
+        run_file = tiny.out / "runs" / f"{row['point_id']}.h5"
+        with mpsframe.open_run(run_file) as run:
+            assert run.status == "completed"
+            assert run.config["time"]["cfl"] == row["time.cfl"]
+            assert run.config["method"]["ppe"]["gamma"] == row["method.ppe.gamma"]
+            assert row["particle_steps"] == run.diagnostics["n_particles"].sum()
+            assert row["cpu_time"] == run.attrs["wall_time"]
+
+
+def test_config_hash_ignores_name_and_output_path_only(tiny):
+    row = next(r for r in tiny.rows if r["time.cfl"] == 0.2 and r["method.ppe.gamma"] == 0.008)
+    base = ["time.end=0.02", "output.frame_interval=0.01"]
+    config = load_config(CONFIGS / "dam_break_l20.yaml", base)
+    assert config_hash(config) == row["config_hash"]  # cfl 0.2, gamma 0.008 are the defaults
+    renamed = load_config(CONFIGS / "dam_break_l20.yaml", [*base, "name=x", "output.path=y.h5"])
+    assert config_hash(renamed) == row["config_hash"]
+    changed = load_config(CONFIGS / "dam_break_l20.yaml", [*base, "seed=1"])
+    assert config_hash(changed) != row["config_hash"]
+
+
+def test_stored_spec_is_resolved_and_expands_to_the_same_points(tiny):
+    stored = yaml.safe_load((tiny.out / "sweep.yaml").read_text())
+    assert Path(stored["base"]).is_absolute()
+    assert [m["column"] for m in stored["metrics"]] == METRICS
+    again = load_sweep(tiny.out / "sweep.yaml")
+    assert sorted(p.point_id for p in again.points) == sorted(r["point_id"] for r in tiny.rows)
+
+
+def test_dask_local_cluster_gives_the_same_table(tiny, capsys):
+    pytest.importorskip("distributed")
+    out = tiny.tmp / "dask"
+    rc, stdout, err = _cli(
+        capsys, "sweep", tiny.path, "-o", out, "--jobs", 2, "--dask", "local", "-q"
+    )
+    assert rc == 0, err
+    assert "4 points (4 ok, 0 diverged, 0 failed)" in stdout
+    assert _table(out) == _table(tiny.out)
+
+
+def test_resume_reruns_only_the_points_without_a_row(tiny, capsys):
+    out = tiny.tmp / "resume"
+    shutil.copytree(tiny.out, out)
+    before = _table(out)
+    lines = (out / "results.csv").read_text().splitlines(keepends=True)
+    dropped = [line.split(",")[0] for line in lines[2:4]]
+    (out / "results.csv").write_text("".join(lines[:2] + lines[4:]))
+    mtimes = {p.name: p.stat().st_mtime_ns for p in (out / "runs").glob("*.h5")}
+
+    # two jobs: one numba thread per point, as in the first sweep (bit-identical rows)
+    rc, _, err = _cli(capsys, "sweep", tiny.path, "-o", out, "--resume", "--jobs", 2, "-q")
+    assert rc == 0, err
+    runs = list((out / "runs").glob("*.h5"))
+    changed = {p.name for p in runs if p.stat().st_mtime_ns != mtimes[p.name]}
+    assert changed == {f"{point_id}.h5" for point_id in dropped}
+    assert _table(out) == before
+
+    # nothing left to do: a second resume runs nothing
+    mtimes = {p.name: p.stat().st_mtime_ns for p in (out / "runs").glob("*.h5")}
+    assert len(mpsframe.sweep(tiny.path, out, jobs=2, resume=True)) == 4
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "runs").glob("*.h5")} == mtimes
+
+
+def test_existing_results_need_resume(tiny, capsys):
+    rc, _, err = _cli(capsys, "sweep", tiny.path, "-o", tiny.out, "-q")
+    assert rc == 2
+    assert err.count("\n") == 1 and "--resume" in err
+
+
+def test_diverged_and_failed_points_are_results_and_the_sweep_finishes(tmp_path):
+    variants = {
+        "sane": {},
+        # Courant number 1 with dt up to 0.05 s: |u| passes 1 m/s at the second step
+        "absurd": {
+            "time.cfl": 1.0, "time.dt_max": 0.05, "stability.max_velocity": 1.0, "time.end": 0.5
+        },
+        # validates, but an adaptive region without a body fails when the run starts
+        "broken": {
+            "method.refinement.type": "whole_particle",
+            "regions": [{"type": "adaptive", "distance": 0.01}],
+        },
+    }  # fmt: skip
+    path = _write_sweep(
+        tmp_path, axes={}, variants=variants, metrics=["time_to_divergence", "max_velocity"]
+    )
+    rows = {r["variant"]: r for r in mpsframe.sweep(path, tmp_path / "out")}
+    assert rows["sane"]["status"] == "ok" and rows["sane"]["message"] == ""
+    assert math.isnan(rows["sane"]["time_to_divergence"])
+    absurd = rows["absurd"]
+    assert absurd["status"] == "diverged"
+    assert absurd["message"].startswith("diverged at step") and "max_velocity" in absurd["message"]
+    assert 0 < absurd["time_to_divergence"] < 0.5 and absurd["max_velocity"] > 1.0
+    broken = rows["broken"]
+    assert broken["status"] == "failed"
+    assert broken["message"] == "ValueError: adaptive region needs body 0; there are 0"
+    assert math.isnan(broken["time_to_divergence"])
+
+
+# --- bad input: nothing runs -------------------------------------------------------------------
+
+
+def test_bad_axis_path_fails_before_any_point_runs(tmp_path, capsys):
+    path = _write_sweep(tmp_path, axes={"time.cfll": [0.1, 0.2], "method.ppe.gamma": [0.0]})
+    out = tmp_path / "out"
+    rc, _, err = _cli(capsys, "sweep", path, "-o", out, "-q")
+    assert rc == 2
+    assert err.count("\n") == 1
+    assert err.startswith("config error: time.cfll: unknown key (allowed: cfl, ")
+    assert "(sweep point time.cfll=0.1, method.ppe.gamma=0.0)" in err
+    assert not (out / "runs").exists()
+
+
+def test_bad_axis_value_names_the_point(tmp_path, capsys):
+    path = _write_sweep(tmp_path, axes={"time.cfl": [0.2, 1.5]}, variants={"a": {}, "b": {}})
+    rc, _, err = _cli(capsys, "sweep", path, "-o", tmp_path / "out", "-q")
+    assert rc == 2 and err.count("\n") == 1
+    assert err.startswith("config error: time.cfl: input should be less than or equal to 1")
+    assert err.rstrip().endswith("(sweep point time.cfl=1.5, variant=a)")
+    assert not (tmp_path / "out").exists()
+
+
+def test_unknown_metric_fails_with_a_suggestion(tmp_path, capsys):
+    path = _write_sweep(tmp_path, metrics=["front_rms", "particle_step"])
+    rc, _, err = _cli(capsys, "sweep", path, "-o", tmp_path / "out", "-q")
+    assert rc == 2 and err.count("\n") == 1
+    assert err.startswith("config error: metrics[1].type: 'particle_step' is not one of ")
+    assert "(did you mean 'particle_steps'?)" in err
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    ("spec", "message"),
+    [
+        ({"repeat": 0}, "repeat: input should be greater than or equal to 1"),
+        ({"zip": True, "axes": {"time.cfl": [0.1], "seed": [0, 1]}}, "zip: zipped axes need"),
+        ({"metrics": [{"type": "front_rms", "shift": "x"}]}, "metrics[0].shift: input should"),
+        ({"metrics": [{"type": "front_rms", "bogus": 1}]}, "metrics[0].bogus: unknown key"),
+        ({"metrics": ["cpu_time", "cpu_time"]}, "metrics[1]: column 'cpu_time' is taken"),
+        ({"overrides": {"time.cfl": 0.3}}, "time.cfl: is swept by the axis 'time.cfl'"),
+        ({"axes": {"bodies.0.motion": [{}]}}, "bodies: input should be a valid list (sweep "),
+        (
+            {"overrides": {"bodies": []}, "axes": {"bodies.0.motion": [{}]}},
+            "bodies.0: index out of range (list of 0) (sweep point bodies.0.motion={})",
+        ),
+        ({"base": "nowhere.yaml"}, "base: file not found"),
+        ({"colour": "red"}, "colour: unknown key (allowed: axes, base, metrics, "),
+    ],
+)
+def test_sweep_file_errors(tmp_path, spec, message):
+    path = _write_sweep(tmp_path, **spec)
+    with pytest.raises(ConfigError) as info:
+        load_sweep(path)
+    assert str(info.value).startswith(message), str(info.value)
+
+
+def test_set_overrides_every_point_and_may_not_touch_an_axis(tmp_path):
+    path = _write_sweep(tmp_path)
+    plan = load_sweep(path, ["time.end=0.01", "seed=3"])
+    assert {p.config["time"]["end"] for p in plan.points} == {0.01}
+    assert {p.config["seed"] for p in plan.points} == {3}
+    assert plan.resolved_spec()["overrides"]["time.end"] == 0.01
+    with pytest.raises(ConfigError, match="is swept by the axis 'method.ppe.gamma'"):
+        load_sweep(path, ["method.ppe.gamma=0.1"])
+    # a section above an axis may be set: the axis then sets its own value inside it
+    plan = load_sweep(path, ["method.ppe={gamma: 0.5, source_density: previous}"])
+    assert {p.config["method"]["ppe"]["source_density"] for p in plan.points} == {"previous"}
+    assert {p.axes["method.ppe.gamma"] for p in plan.points} == {0.0, 0.008}
+
+
+def test_zip_repeat_and_a_variant_that_pins_an_axis(tmp_path):
+    path = _write_sweep(
+        tmp_path,
+        axes={"time.cfl": [0.1, 0.2, 0.3], "method.ppe.gamma": [0.0, 0.004, 0.008]},
+        zip=True,
+        variants={"free": {}, "pinned": {"time.cfl": 0.5}},
+        repeat=2,
+    )
+    plan = load_sweep(path)
+    free = [p for p in plan.points if p.variant == "free"]
+    assert [(p.axes["time.cfl"], p.axes["method.ppe.gamma"], p.repeat) for p in free] == [
+        (0.1, 0.0, 0), (0.1, 0.0, 1), (0.2, 0.004, 0), (0.2, 0.004, 1), (0.3, 0.008, 0),
+        (0.3, 0.008, 1),
+    ]  # fmt: skip
+    pinned = [p for p in plan.points if p.variant == "pinned"]
+    assert {p.axes["time.cfl"] for p in pinned} == {0.5}  # the value the point really has
+    assert len({p.point_id for p in plan.points}) == len(plan.points) == 12
+    assert plan.duplicates == 0
+    assert all(p.point_id.endswith(f"-r{p.repeat}") for p in plan.points)
+
+    path = _write_sweep(tmp_path, variants={"free": {}, "pinned": {"time.cfl": 0.5}})
+    plan = load_sweep(path)
+    assert len(plan.points) == 6 and plan.duplicates == 2  # pinned: one point per gamma
+
+
+def test_dask_missing_is_an_input_error(tmp_path, capsys, monkeypatch):
+    import mpsframe.sweep as sweep_module
+
+    monkeypatch.setattr(sweep_module, "dask_available", lambda: False)
+    path = _write_sweep(tmp_path)
+    rc, _, err = _cli(capsys, "sweep", path, "-o", tmp_path / "out", "--dask", "local", "-q")
+    assert rc == 2 and err.count("\n") == 1 and "install mpsframe[distributed]" in err
+    rc, _, err = _cli(capsys, "sweep", path, "-o", tmp_path / "out", "--dask", "somewhere")
+    assert rc == 2 and "tcp://HOST:PORT" in err
+
+
+# --- the shipped sweep files ---------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in SWEEPS.glob("*.yaml")))
+def test_shipped_sweep_files_validate(name):
+    plan = load_sweep(SWEEPS / name)
+    assert plan.points and plan.metrics
+    assert len({p.point_id for p in plan.points}) == len(plan.points)
+    for point in plan.points:
+        # what a worker receives validates to the same config
+        assert config_hash(mpsframe.config.validate_config(point.config)) == point.config_hash
+
+
+def test_shipped_sweeps_have_the_intended_points():
+    names = {p.name for p in SWEEPS.glob("*.yaml")}
+    assert names == {
+        "vsp_vs_avsp.yaml", "entry_criterion.yaml", "surface_gradient.yaml", "stability.yaml"
+    }  # fmt: skip
+    stability = load_sweep(SWEEPS / "stability.yaml")
+    assert 60 <= len(stability.points) <= 70
+    assert {p.variant for p in stability.points} == {"default", "classic", "no_collision"}
+    obstacle = load_sweep(SWEEPS / "vsp_vs_avsp.yaml")
+    (single,) = [p for p in obstacle.points if p.variant == "single"]
+    # the single variant is mps_obstacle.yaml exactly (the reference run's config)
+    assert single.config_hash == config_hash(load_config(CONFIGS / "mps_obstacle.yaml"))
+    assert len(obstacle.points) == 7
+    entry = load_sweep(SWEEPS / "entry_criterion.yaml")
+    assert [m["column"] for m in entry.metrics] == [
+        "front_rms", "front_rms[shift=0.2]", "n_diameters_final", "cpu_time", "mean_particles"
+    ]  # fmt: skip
+    surface = load_sweep(SWEEPS / "surface_gradient.yaml")
+    assert {(p.config["method"]["surface"]["type"], p.config["method"]["gradient"]["type"])
+            for p in surface.points} == {
+        ("nsd", "momentum_conserving"), ("nsd", "classic"), ("classic", "momentum_conserving"),
+        ("classic", "classic"),
+    }  # fmt: skip
+
+
+# --- metrics -------------------------------------------------------------------------------------
+
+
+def _metric(name: str, **params):
+    return build_metric({"type": name, "column": name, "params": params})
+
+
+def test_metrics_of_a_short_run(tiny):
+    path = tiny.out / "runs" / f"{tiny.rows[0]['point_id']}.h5"
+    with mpsframe.open_run(path) as run:
+        d = run.diagnostics
+        assert _metric("front_rms").compute(run) == front_rms(
+            d["time"], d["front_position"], 0.08, 9.8
+        )
+        assert _metric("front_rms", shift=0.2).compute(run) == front_rms(
+            d["time"], d["front_position"], 0.08, 9.8, shift=0.2
+        )
+        assert _metric("cpu_time").compute(run) == run.attrs["wall_time"] > 0
+        assert _metric("particle_steps").compute(run) == d["n_particles"].sum() == 20 * 2300
+        assert _metric("mean_particles").compute(run) == _metric("max_particles").compute(run)
+        assert _metric("max_particles").compute(run) == 2300
+        assert _metric("volume_drift").compute(run) < 1e-12
+        assert 0 <= _metric("momentum_budget_error").compute(run) < 1e-12
+        assert math.isnan(_metric("time_to_divergence").compute(run))
+        assert _metric("max_velocity").compute(run) == d["max_velocity"].max() > 0
+        assert _metric("n_diameters_final").compute(run) == 1
+        assert math.isnan(_metric("body_force_error", reference=str(path)).compute(run))
+
+
+def _fake_run(**diagnostics):
+    config = {"scene": {"fluid": [{"x": [0.0, 0.08]}]}, "fluid": {"rho": 1000.0, "g": 9.8}}
+    return SimpleNamespace(
+        diagnostics={k: np.asarray(v) for k, v in diagnostics.items()},
+        attrs={"end_time": 0.25, "wall_time": 3.0},
+        config=config,
+        status="diverged",
+    )
+
+
+def test_metrics_without_what_they_need_are_nan():
+    empty = _fake_run()
+    for name in ("front_rms", "mean_particles", "max_particles", "volume_drift",
+                 "momentum_budget_error", "max_velocity"):  # fmt: skip
+        assert math.isnan(_metric(name).compute(empty)), name
+    assert _metric("particle_steps").compute(empty) == 0
+    assert _metric("n_diameters_final").compute(empty) == 1
+    assert _metric("time_to_divergence").compute(empty) == 0.25
+    assert _metric("n_diameters_final").compute(_fake_run(n_diameters=[1, 2, 3])) == 3
+
+
+def _body_run(path: Path, time: np.ndarray, force: np.ndarray | None) -> Path:
+    """A minimal run file: what open_checked and the body-force metric read."""
+    with h5py.File(path, "w") as f:
+        f.attrs["format_version"] = 1
+        f.attrs["config"] = "{}"
+        f.attrs["status"] = "completed"
+        f.create_group("frames")
+        diag = f.create_group("diagnostics")
+        diag["time"] = time
+        if force is not None:
+            diag["body_force"] = force
+    return path
+
+
+def test_body_force_error(tmp_path):
+    t = np.linspace(0.0, 1.0, 101)
+    force = np.column_stack([np.sin(2 * np.pi * t), 1.0 + 0.0 * t])
+    ref = _body_run(tmp_path / "ref.h5", t, force)
+    metric = _metric("body_force_error", reference=str(ref))
+    metric.check()
+    t_run = np.linspace(0.0, 0.5, 37)  # other steps, half the time
+    run_force = np.column_stack([np.sin(2 * np.pi * t_run), 1.0 + 0.0 * t_run])
+    with mpsframe.open_run(_body_run(tmp_path / "same.h5", t_run, run_force)) as run:
+        assert metric.compute(run) < 1e-3  # interpolation error only
+    with mpsframe.open_run(_body_run(tmp_path / "big.h5", t_run, 1.1 * run_force)) as run:
+        assert metric.compute(run) == pytest.approx(0.1, rel=1e-2)
+    with mpsframe.open_run(_body_run(tmp_path / "none.h5", t_run, None)) as run:
+        assert math.isnan(metric.compute(run))
+    with pytest.raises(ValueError, match="no body_force"):
+        _metric("body_force_error", reference=str(tmp_path / "none.h5")).check()
+    with pytest.raises(ValueError, match="no such run file"):
+        _metric("body_force_error", reference=str(tmp_path / "missing.h5")).check()
+
+
+def test_missing_reference_fails_the_sweep_before_it_runs(tmp_path, capsys):
+    metrics = [{"type": "body_force_error", "reference": str(tmp_path / "missing.h5")}]
+    path = _write_sweep(tmp_path, metrics=metrics)
+    rc, _, err = _cli(capsys, "sweep", path, "-o", tmp_path / "out", "-q")
+    assert rc == 2 and err.count("\n") == 1
+    assert err.startswith("config error: metrics[0]: reference: no such run file")
+    assert not (tmp_path / "out").exists()
+
+
+def test_plugins_lists_the_metric_slot(capsys):
+    rc, out, _ = _cli(capsys, "plugins")
+    assert rc == 0
+    section = out.split("metric:\n", 1)[1]
+    for name in ("front_rms", "cpu_time", "momentum_budget_error", "body_force_error"):
+        assert f"    {name} " in section
+
+
+# --- charts --------------------------------------------------------------------------------------
+
+
+def test_plot_sweep_charts(tiny, capsys, tmp_path):
+    rc, out, err = _cli(capsys, "plot-sweep", tiny.out)
+    assert rc == 0, err
+    assert (tiny.out / "speed_accuracy.png").stat().st_size > 0
+    svg = tmp_path / "atlas.svg"
+    rc, _, err = _cli(capsys, "plot-sweep", tiny.out, "--atlas", "cfl", "gamma", "-o", svg)
+    assert rc == 0, err
+    assert svg.read_text().lstrip().startswith("<?xml")
+    rc, _, err = _cli(capsys, "plot-sweep", tiny.out, "--cost", "particle_steps", "-o", svg)
+    assert rc == 0, err
+
+    rc, _, err = _cli(capsys, "plot-sweep", tiny.out, "--error", "front_rmss")
+    assert rc == 2 and "did you mean 'front_rms'" in err
+    rc, _, err = _cli(capsys, "plot-sweep", tiny.out, "--atlas", "cfl", "gama")
+    assert rc == 2 and "did you mean 'method.ppe.gamma'" in err
+    rc, _, err = _cli(capsys, "plot-sweep", tmp_path / "nothing")
+    assert rc == 2 and "no sweep results" in err
+    rc, _, err = _cli(capsys, "plot-sweep", tiny.out, "-o", tmp_path / "chart.pdf")
+    assert rc == 2 and "unsupported format" in err
+
+
+def test_read_results_types(tiny):
+    results = read_results(tiny.out)
+    assert results.axes == ["time.cfl", "method.ppe.gamma"]
+    assert results.metrics == METRICS
+    assert all(isinstance(r["repeat"], int) and isinstance(r["wall_time"], float)
+               for r in results.rows)  # fmt: skip
