@@ -173,7 +173,7 @@ def cmd_plot(args) -> int:
 def cmd_compare(args) -> int:
     from mpsframe.plots import compare_file
 
-    print(f"wrote {compare_file(args.runs, args.output)}")
+    print(f"wrote {compare_file(args.runs, args.output, args.curves.split(','))}")
     return EXIT_OK
 
 
@@ -217,13 +217,17 @@ def _add_output_commands(sub) -> None:
     p = sub.add_parser("plot", help="draw a figure of a run (front, diagnostics, snapshot)")
     p.add_argument("run", help="run file (HDF5)")
     p.add_argument("kind", help="front, diagnostics or snapshot")
-    p.add_argument("--time", type=float, help="snapshot time (s; default: the last frame)")
+    p.add_argument("--time", type=float, action="append",
+                   help="snapshot time (s; default: the last frame); repeat for a strip")
     p.add_argument("--color", default="pressure", help=f"snapshot colour: {colors}")
     p.add_argument("-o", "--output", help="PNG or SVG file (default: RUN_KIND.png)")
     p.set_defaults(func=cmd_plot)
     p = sub.add_parser("compare", help="particle count, wall time and front of several runs")
     p.add_argument("runs", nargs="+", help="run files (HDF5)")
     p.add_argument("-o", "--output", help="PNG or SVG file (default: RUN1_compare.png)")
+    p.add_argument("--curves", default="n_fluid,wall_time,front",
+                   help="comma-separated panels: front or diagnostics, NAME.x/.y for vectors "
+                        "(default: n_fluid,wall_time,front)")  # fmt: skip
     p.set_defaults(func=cmd_compare)
     p = sub.add_parser("animate", help="every frame as a GIF or MP4 (MP4 needs ffmpeg)")
     p.add_argument("run", help="run file (HDF5)")

@@ -116,43 +116,113 @@ def diagnostics(run: Run, ax=None) -> Figure:
     return fig
 
 
-def snapshot(run: Run, time: float | None = None, color: str = "pressure", ax=None) -> Figure:
-    """The frame nearest ``time`` (default: the last), particles to scale, fluid coloured."""
+def snapshot(
+    run: Run, time: float | Sequence[float] | None = None, color: str = "pressure", ax=None
+) -> Figure:
+    """The frame nearest ``time`` (default: the last), particles to scale, fluid coloured.
+
+    Several times give panels (two per row, in time order) on one colour scale."""
     color = check_color(color)
-    frame = frame_near(run, time)
-    fig, axes = _axes(ax, 1, 1, (8.0, 5.0))
-    axis = axes[0]
-    mappable = draw_particles(axis, frame, color)
-    fig.colorbar(mappable, ax=axis, label=COLORS[color], shrink=0.8)
-    axis.set_title(f"{label_of(run)}: t = {frame.time:.4g} s (step {frame.step})")
+    times = list(time) if isinstance(time, Sequence) else [time]
+    frames = [frame_near(run, t) for t in times]
+    ncols = min(len(frames), 2)
+    nrows = -(-len(frames) // ncols)
+    fig, axes = _axes(ax, nrows, ncols, (7.0 * ncols + 1.0, 4.2 * nrows + 0.4))
+    for extra in axes[len(frames):]:
+        extra.set_visible(False)
+    norm = None
+    if len(frames) > 1:
+        values = [color_values(f, color)[f.mask("fluid")] for f in frames]
+        norm = Normalize(*_limits(np.concatenate(values)))
+    for axis, frame in zip(axes, frames, strict=False):
+        mappable = draw_particles(axis, frame, color, norm)
+        axis.set_title(f"{label_of(run)}: t = {frame.time:.4g} s (step {frame.step})")
+    fig.colorbar(mappable, ax=axes[: len(frames)], label=COLORS[color], shrink=0.8)
     return fig
 
 
-def compare(runs: Sequence[Run], ax=None) -> Figure:
-    """Particle count, cumulative wall time and (when recorded) the front of several runs."""
-    with_front = [r for r in runs if "front_position" in r.diagnostics]
-    panels = 3 if with_front else 2
-    fig, axes = _axes(ax, 1, panels, (5.0 * panels, 4.2))
-    a = list(np.ravel(axes))
-    for run in runs:
-        diag = _diagnostics(run)
-        a[0].plot(diag["time"], diag["n_particles"], label=label_of(run))
-        a[1].plot(diag["time"], diag["wall_time"], label=label_of(run))
-    a[0].set(xlabel="t (s)", ylabel="particles", title="particle count")
-    a[1].set(xlabel="t (s)", ylabel="wall time (s)", title="cumulative wall time")
-    if with_front:
-        mm = martin_moyce_front()
-        a[2].plot(mm[:, 0], mm[:, 1], "o", mfc="none", color="k", label="Martin & Moyce (1952)")
-        for run in with_front:
-            width, g = column_scale(run)
-            diag = run.diagnostics
-            T, Z = front_curve(diag["time"], diag["front_position"], width, g)
-            a[2].plot(T, Z, label=label_of(run))
-        a[2].set(xlabel=r"$T = t\sqrt{2g/L}$", ylabel=r"$Z = x/L$", title="surge front")
+COMPARE_CURVES = ("n_fluid", "wall_time", "front")
+CURVE_LABELS = {
+    "n_fluid": "fluid particles",
+    "n_particles": "particles (fluid, walls, dummies)",
+    "wall_time": "cumulative wall time (s)",
+    "n_diameters": "distinct fluid diameters",
+    "n_diameters_interface": "distinct diameters near a region boundary",
+    "ppe_iterations": "PPE iterations",
+}
+
+
+def compare(runs: Sequence[Run], ax=None, curves: Sequence[str] = COMPARE_CURVES) -> Figure:
+    """Curves of several runs against time, one panel per curve: any per-step diagnostic
+    (``NAME`` for a scalar, ``NAME.x`` / ``NAME.y`` for a vector, e.g. ``body_force.x``) or
+    ``front`` (against Martin & Moyce).  A run without a curve's diagnostic is left out of
+    that panel; ``n_fluid`` falls back to ``n_particles`` for old files."""
+    curves = check_curves(runs, curves)
+    fig, a = _axes(ax, 1, len(curves), (5.0 * len(curves), 4.2))
+    for axis, curve in zip(a, curves, strict=True):
+        if curve == "front":
+            _front_panel(axis, runs)
+            continue
+        for run in runs:
+            values = _curve(run, curve)
+            if values is not None:
+                axis.plot(run.diagnostics["time"], values, label=label_of(run))
+        axis.set(xlabel="t (s)", ylabel=CURVE_LABELS.get(curve, curve), title=curve)
     for axis in a:
         axis.grid(alpha=0.3)
         axis.legend()
     return fig
+
+
+def _front_panel(axis, runs: Sequence[Run]) -> None:
+    mm = martin_moyce_front()
+    axis.plot(mm[:, 0], mm[:, 1], "o", mfc="none", color="k", label="Martin & Moyce (1952)")
+    for run in runs:
+        if "front_position" not in run.diagnostics:
+            continue
+        width, g = column_scale(run)
+        diag = run.diagnostics
+        T, Z = front_curve(diag["time"], diag["front_position"], width, g)
+        axis.plot(T, Z, label=label_of(run))
+    axis.set(xlabel=r"$T = t\sqrt{2g/L}$", ylabel=r"$Z = x/L$", title="surge front")
+
+
+def _curve(run: Run, curve: str) -> np.ndarray | None:
+    """The values of ``curve`` per step, or None when the run does not record it."""
+    diag = run.diagnostics
+    name, _, part = curve.partition(".")
+    if name == "n_fluid" and name not in diag:
+        name = "n_particles"
+    if name not in diag:
+        return None
+    values = np.asarray(diag[name], dtype=float)
+    if part:
+        return values.reshape(len(values), -1)[:, "xy".index(part)]
+    return values if values.ndim == 1 else np.linalg.norm(values.reshape(len(values), -1), axis=1)
+
+
+def check_curves(runs: Sequence[Run], curves: Sequence[str]) -> list[str]:
+    """Every curve is ``front`` or a diagnostic of at least one run (vector parts .x/.y)."""
+    known = {"front"}
+    for run in runs:
+        _diagnostics(run)
+        for key, values in run.diagnostics.items():
+            known.add(key)
+            if np.ndim(values) == 2 and np.shape(values)[1] == 2:
+                known.update({f"{key}.x", f"{key}.y"})
+    known.add("n_fluid")
+    curves = [c.strip() for c in curves if c.strip()]
+    if not curves:
+        raise OutputError("--curves is empty (give diagnostic names, e.g. n_fluid,wall_time,front)")
+    for curve in curves:
+        if curve not in known:
+            close = difflib.get_close_matches(curve, sorted(known), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise OutputError(
+                f"unknown curve {curve!r} (choose front or a diagnostic: "
+                f"{', '.join(sorted(known - {'front'}))}){hint}"
+            )
+    return curves
 
 
 def draw_particles(ax, frame: Frame, color: str, norm: Normalize | None = None, cmap="viridis"):
@@ -268,7 +338,7 @@ def plot_file(
     run_path: str | Path,
     kind: str,
     output: str | Path | None = None,
-    time: float | None = None,
+    time: float | Sequence[float] | None = None,
     color: str = "pressure",
 ) -> Path:
     """``mpsframe plot``: one figure of one run, saved to ``output`` (default RUN_KIND.png)."""
@@ -287,7 +357,11 @@ def plot_file(
         return save(fig, out)
 
 
-def compare_file(run_paths: Sequence[str | Path], output: str | Path | None = None) -> Path:
+def compare_file(
+    run_paths: Sequence[str | Path],
+    output: str | Path | None = None,
+    curves: Sequence[str] = COMPARE_CURVES,
+) -> Path:
     """``mpsframe compare``: the curves of several runs on one figure."""
     first = Path(run_paths[0])
     out = Path(output) if output else first.with_name(f"{first.stem}_compare.png")
@@ -296,7 +370,7 @@ def compare_file(run_paths: Sequence[str | Path], output: str | Path | None = No
     try:
         for p in run_paths:
             runs.append(open_checked(p))
-        return save(compare(runs), out)
+        return save(compare(runs, curves=curves), out)
     finally:
         for run in runs:
             run.close()

@@ -43,13 +43,26 @@ def _sets(extra=()):
     return out
 
 
-def test_killed_run_resumes_and_matches_an_uninterrupted_run(tmp_path, reference):
-    out = tmp_path / "run.h5"
-    cmd = [sys.executable, "-m", "mpsframe", "run", str(CONFIGS / "dam_break_l20.yaml"),
-           "-o", str(out), "-q", *_sets()]
+# (config, settings): the single-resolution dam break, the VSP dam break through its first
+# splits and merges, and the AVSP obstacle (moving body, adaptive region) as the fluid reaches it.
+KILL_SCENES = {
+    "dam_break_l20": ("dam_break_l20.yaml", SETTINGS),
+    "vsp_dam_break": (
+        "vsp_dam_break.yaml",
+        ["time.end=0.25", "output.frame_interval=0.025", "output.checkpoint_every=0.1"],
+    ),
+    "avsp_obstacle": (
+        "avsp_obstacle.yaml",
+        ["time.end=0.3", "output.frame_interval=0.025", "output.checkpoint_every=0.15"],
+    ),
+}
+
+
+def _run_and_kill(cmd, out) -> None:
+    """Start ``cmd``, SIGKILL it a little after its first checkpoint appears."""
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     cp = checkpoint_path(out)
-    deadline = time.time() + 300
+    deadline = time.time() + 600
     while time.time() < deadline and proc.poll() is None:
         if cp.exists():
             with mpsframe.open_run(cp) as _:
@@ -60,8 +73,20 @@ def test_killed_run_resumes_and_matches_an_uninterrupted_run(tmp_path, reference
     assert proc.poll() is None, "the run ended before it could be killed"
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
-    resumed = _cli("run", str(CONFIGS / "dam_break_l20.yaml"), "--resume", str(out), "-q",
-                   *_sets())
+
+
+@pytest.mark.parametrize("scene", list(KILL_SCENES))
+def test_killed_run_resumes_and_matches_an_uninterrupted_run(tmp_path, scene):
+    name, settings = KILL_SCENES[scene]
+    ref_path = tmp_path / "ref.h5"
+    cfg = mpsframe.load_config(CONFIGS / name, settings)
+    assert mpsframe.Simulation(cfg, output=ref_path).run().status == "completed"
+    reference = mpsframe.open_run(ref_path)
+    out = tmp_path / "run.h5"
+    sets = [a for s in settings for a in ("--set", s)]
+    _run_and_kill([sys.executable, "-m", "mpsframe", "run", str(CONFIGS / name), "-o", str(out),
+                   "-q", *sets], out)  # fmt: skip
+    resumed = _cli("run", str(CONFIGS / name), "--resume", str(out), "-q", *sets)
     assert resumed.returncode == 0, resumed.stderr
     run = mpsframe.open_run(out)
     assert run.status == "completed"
@@ -69,11 +94,17 @@ def test_killed_run_resumes_and_matches_an_uninterrupted_run(tmp_path, reference
     np.testing.assert_allclose(run.times, reference.times, rtol=0, atol=1e-12)
     a, b = run.frame(-1), reference.frame(-1)
     np.testing.assert_array_equal(a["id"], b["id"])
-    np.testing.assert_allclose(a["position"], b["position"], rtol=0, atol=1e-12)
+    for key in ("position", "velocity", "volume"):
+        np.testing.assert_allclose(a[key], b[key], rtol=0, atol=1e-12, err_msg=key)
     np.testing.assert_allclose(a["pressure"], b["pressure"], rtol=1e-9, atol=1e-9)
     d, e = run.diagnostics, reference.diagnostics
     assert d["time"].shape == e["time"].shape
     np.testing.assert_allclose(d["momentum"], e["momentum"], rtol=1e-10, atol=1e-12)
+    for key in ("n_split", "n_merge", "body_force"):
+        if key in e:
+            np.testing.assert_allclose(d[key], e[key], rtol=1e-9, atol=1e-12, err_msg=key)
+    if scene == "vsp_dam_break":
+        assert e["n_split"].max() > 0, "the kill test should cover splitting"
 
 
 def test_resume_with_changed_physics_is_refused(tmp_path, reference):

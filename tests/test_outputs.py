@@ -183,6 +183,7 @@ def test_export_vtk_one_vtu_per_frame(runs, capsys, tmp_path):
         ["diagnostics"],
         ["snapshot"],
         ["snapshot", "--time", "0.05", "--color", "velocity"],
+        ["snapshot", "--time", "0.0", "--time", "0.05", "--time", "0.1", "--color", "diameter"],
     ],
 )
 def test_plot_writes_png(runs, capsys, tmp_path, argv):
@@ -211,6 +212,9 @@ def test_compare_two_runs(runs, capsys, tmp_path):
     rc, _, err = _cli(capsys, "compare", h5, short, "-o", out)
     assert rc == 0, err
     assert out.read_bytes()[:4] == b"\x89PNG"
+    rc, _, err = _cli(capsys, "compare", h5, short, "-o", out, "--curves",
+                      "momentum.y,kinetic_energy,ppe_iterations")  # fmt: skip
+    assert rc == 0, err
 
 
 def test_animate_gif(runs, capsys, tmp_path, monkeypatch):
@@ -264,6 +268,8 @@ def foreign_files(runs, tmp_path):
         ("plot", "{run}", "front", "-o", "{tmp}/front.jpg"),
         ("plot", "{no_front}", "front"),
         ("compare", "{run}", "{missing}"),
+        ("compare", "{run}", "--curves", "n_fluid,frnt"),
+        ("compare", "{run}", "--curves", "momentum.z"),
         ("info", "{other}"),
         ("export", "{text}", "--vtk", "{tmp}/vtk"),
         ("animate", "{run}", "-o", "{tmp}/movie.avi"),
