@@ -153,6 +153,19 @@ class SplitCoalesce:
         self.r_start, self.r_end = r_start, r_end
         self.wall_factor = wall_factor
         self.reach = reach
+        self.region_time: float | None = None  # time of the regions' last update
+
+    def state_dict(self) -> dict:
+        """What a checkpoint needs beyond the particle arrays and the random generator: when
+        the regions were last updated (a resumed run may start inside a cycle)."""
+        return {"region_time": self.region_time}
+
+    def load_state_dict(self, state: dict, bodies=()) -> None:
+        """Restore :meth:`state_dict`, putting the regions back where they were."""
+        self.region_time = state.get("region_time")
+        if self.region_time is not None:
+            for region in self.regions:
+                region.update(self.region_time, bodies)
 
     # --- the cycle ----------------------------------------------------------------------
 
@@ -163,6 +176,7 @@ class SplitCoalesce:
             stats.n_merge = self._finish(state)
             for region in self.regions:
                 region.update(time, bodies)
+            self.region_time = time
             self.assign_regions(state)
             neighbours.update(state)
             n_split, waits = self._start_splits(state, neighbours)

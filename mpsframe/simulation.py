@@ -58,6 +58,8 @@ from mpsframe.scene import build_scene
 from mpsframe.state import Kind
 from mpsframe.timestep import max_fluid_speed, stable_dt
 
+SPLIT_COALESCE = "split_coalesce"  # checkpoint key of the refinement engine
+
 
 class Diverged(RuntimeError):
     """The run became unphysical; the message names step, time and cause."""
@@ -300,7 +302,10 @@ class Simulation:
             wall_time=_time.perf_counter() - self._start,
             config=dump_config(self.config),
             rng_state=rng,
-            components={k: c.state_dict() for k, c in self.method.components().items()},
+            components={
+                **{k: c.state_dict() for k, c in self.method.components().items()},
+                **({SPLIT_COALESCE: self.refiner.state_dict()} if self.refiner else {}),
+            },
         )
         path = checkpoint_path(writer.path)
         write_checkpoint(path, cp)
@@ -329,6 +334,8 @@ class Simulation:
             self.refiner.rng.bit_generator.state = cp.rng_state
         for key, comp in self.method.components().items():
             comp.load_state_dict(cp.components.get(key, {}))
+        if self.refiner is not None:
+            self.refiner.load_state_dict(cp.components.get(SPLIT_COALESCE, {}), self.method.bodies)
         self._wall_offset = cp.wall_time
         writer = RunWriter.reopen(run_path, cp.frames_written, cp.diagnostics_rows)
         writer.file.attrs["config"] = dump_config(self.config)
