@@ -51,8 +51,8 @@ figures() {
 
     # VSP dam break (docs/vsp.md): cost, diameters, fronts, snapshots (paper Figs. 7-12)
     local whole com
-    whole=$(one "sweeps/entry_criterion/runs/whole_*.h5")
-    com=$(one "sweeps/entry_criterion/runs/com_*.h5")
+    whole=$(one "sweeps/entry_criterion/runs/whole-*.h5")
+    com=$(one "sweeps/entry_criterion/runs/com-*.h5")
     mpsframe compare $P/dam_break_fine.h5 "$whole" "$com" --curves n_fluid,wall_time,front \
         -o $F/vsp_dam_break_cost.png
     mpsframe compare "$whole" "$com" --curves n_diameters,n_diameters_interface \

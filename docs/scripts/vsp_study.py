@@ -58,8 +58,11 @@ def neighbour_counts(run, frames: int = 10) -> dict[str, float]:
     return {d: float(np.mean(v)) for d, v in sums.items()}
 
 
-def cost(run) -> dict:
-    d = run.diagnostics
+def cost(run, end: float | None = None) -> dict:
+    """Cost and state of a run up to ``end`` (s; default: all of it)."""
+    full = run.diagnostics
+    keep = full["time"] <= (np.inf if end is None else end + 1e-9)
+    d = {k: v[keep] for k, v in full.items()}
     nf = d["n_fluid"].astype(float)
     return {
         "wall": float(d["wall_time"][-1]),
@@ -146,18 +149,48 @@ def front_difference(run, ref) -> float:
     return float(np.sqrt(np.mean((g - x_ref[keep]) ** 2)) / width)
 
 
+def still_tank(names, runs) -> None:
+    """Anti-clustering in the still tank with a split patch: spurious speed, clustering of the
+    daughters, hydrostatic pressure error of the patch at the end."""
+    print("| run | max abs(u) (mm/s), whole run / last 0.1 s | nearest fluid pair (l0) | "
+          "daughters with a neighbour < 0.7 l_d (end) | patch P error RMS (rho g H) |")
+    print("| --- | --- | --- | --- | --- |")
+    for n, r in zip(names, runs, strict=True):
+        d, cfg = r.diagnostics, r.config
+        l0, rho, g = cfg["scene"]["l0"], cfg["fluid"]["rho"], cfg["fluid"]["g"]
+        depth = cfg["scene"]["fluid"][0]["y"][1]
+        late = d["time"] > d["time"][-1] - 0.1
+        frame = r.frame(len(r) - 1)
+        fluid = frame.mask("fluid")
+        pos, diam, p = frame["position"][fluid], frame["diameter"][fluid], frame["pressure"][fluid]
+        fine = diam < 0.6 * l0
+        dist, _ = cKDTree(pos).query(pos[fine], k=2)
+        close = float((dist[:, 1] < 0.7 * diam[fine]).mean()) if fine.any() else float("nan")
+        exact = rho * g * (depth - pos[fine, 1])
+        err = float(np.sqrt(np.mean((p[fine] - exact) ** 2)) / (rho * g * depth))
+        u_all, u_late = 1e3 * d["max_velocity"].max(), 1e3 * d["max_velocity"][late].max()
+        pair = d["nearest_fluid_pair"].min() / l0
+        print(f"| {n} | {u_all:.2f} / {u_late:.2f} | {pair:.3f} | {100 * close:.1f}% "
+              f"| {100 * err:.2f}% |")
+
+
 def pct(a: float, b: float) -> str:
     return f"{100 * (a - b) / b:+.1f}%"
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("study", choices=["dam_break", "obstacle"])
+    p.add_argument("study", choices=["dam_break", "obstacle", "still_tank"])
     p.add_argument("runs", nargs="+")
     args = p.parse_args(argv)
     runs = [mpsframe.open_run(r) for r in args.runs]
     names = [Path(r).stem for r in args.runs]
-    costs = [cost(r) for r in runs]
+    if args.study == "still_tank":
+        still_tank(names, runs)
+        return 0
+    end = min(float(r.diagnostics["time"][-1]) for r in runs)
+    costs = [cost(r, end) for r in runs]
+    print(f"cost to t = {end:.3g} s, the end of the shortest run\n")
     print("| run | status, end | wall time | steps | fluid mean / max / final | fluid part.-steps "
           "| PPE it./step | diameters (near boundary) | penetrations | max abs(u) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
