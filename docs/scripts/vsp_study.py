@@ -152,14 +152,14 @@ def front_difference(run, ref) -> float:
 def still_tank(names, runs) -> None:
     """Anti-clustering in the still tank with a split patch: spurious speed, clustering of the
     daughters, hydrostatic pressure error of the patch at the end."""
-    print("| run | max abs(u) (mm/s), whole run / last 0.1 s | nearest fluid pair (l0) | "
+    print("| run | max abs(u) (mm/s): whole run / median step | RMS abs(u) at the end (mm/s) "
+          "| nearest fluid pair (l0) | "
           "daughters with a neighbour < 0.7 l_d (end) | patch P error RMS (rho g H) |")
-    print("| --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- |")
     for n, r in zip(names, runs, strict=True):
         d, cfg = r.diagnostics, r.config
         l0, rho, g = cfg["scene"]["l0"], cfg["fluid"]["rho"], cfg["fluid"]["g"]
         depth = cfg["scene"]["fluid"][0]["y"][1]
-        late = d["time"] > d["time"][-1] - 0.1
         frame = r.frame(len(r) - 1)
         fluid = frame.mask("fluid")
         pos, diam, p = frame["position"][fluid], frame["diameter"][fluid], frame["pressure"][fluid]
@@ -168,9 +168,10 @@ def still_tank(names, runs) -> None:
         close = float((dist[:, 1] < 0.7 * diam[fine]).mean()) if fine.any() else float("nan")
         exact = rho * g * (depth - pos[fine, 1])
         err = float(np.sqrt(np.mean((p[fine] - exact) ** 2)) / (rho * g * depth))
-        u_all, u_late = 1e3 * d["max_velocity"].max(), 1e3 * d["max_velocity"][late].max()
+        u_all, u_med = 1e3 * d["max_velocity"].max(), 1e3 * np.median(d["max_velocity"])
+        u_rms = 1e3 * np.sqrt(np.mean(np.sum(frame["velocity"][fluid] ** 2, axis=1)))
         pair = d["nearest_fluid_pair"].min() / l0
-        print(f"| {n} | {u_all:.2f} / {u_late:.2f} | {pair:.3f} | {100 * close:.1f}% "
+        print(f"| {n} | {u_all:.0f} / {u_med:.0f} | {u_rms:.1f} | {pair:.3f} | {100 * close:.1f}% "
               f"| {100 * err:.2f}% |")
 
 
