@@ -142,6 +142,7 @@ def snapshot(
 
 
 COMPARE_CURVES = ("n_fluid", "wall_time", "front")
+FRONT_RANGE = 1.3  # compare's front panel spans this times the experiment's last T
 CURVE_LABELS = {
     "n_fluid": "fluid particles",
     "n_particles": "particles (fluid, walls, dummies)",
@@ -170,7 +171,7 @@ def compare(runs: Sequence[Run], ax=None, curves: Sequence[str] = COMPARE_CURVES
         axis.set(xlabel="t (s)", ylabel=CURVE_LABELS.get(curve, curve), title=curve)
     for axis in a:
         axis.grid(alpha=0.3)
-        axis.legend()
+        axis.legend(fontsize="small")
     return fig
 
 
@@ -184,6 +185,8 @@ def _front_panel(axis, runs: Sequence[Run]) -> None:
         diag = run.diagnostics
         T, Z = front_curve(diag["time"], diag["front_position"], width, g)
         axis.plot(T, Z, label=label_of(run))
+    # the surge ends at the far wall: show the experiment's range, not the sloshing after it
+    axis.set_xlim(0.0, FRONT_RANGE * float(mm[:, 0].max()))
     axis.set(xlabel=r"$T = t\sqrt{2g/L}$", ylabel=r"$Z = x/L$", title="surge front")
 
 
