@@ -304,16 +304,23 @@ def test_shipped_sweep_files_validate(name):
 def test_shipped_sweeps_have_the_intended_points():
     names = {p.name for p in SWEEPS.glob("*.yaml")}
     assert names == {
-        "vsp_vs_avsp.yaml", "entry_criterion.yaml", "surface_gradient.yaml", "stability.yaml"
+        "vsp_vs_avsp.yaml", "entry_criterion.yaml", "surface_gradient.yaml", "stability.yaml",
+        "avsp_region.yaml",
     }  # fmt: skip
     stability = load_sweep(SWEEPS / "stability.yaml")
-    assert 60 <= len(stability.points) <= 70
+    assert len(stability.points) == 7 * 5 * 3
     assert {p.variant for p in stability.points} == {"default", "classic", "no_collision"}
     obstacle = load_sweep(SWEEPS / "vsp_vs_avsp.yaml")
     (single,) = [p for p in obstacle.points if p.variant == "single"]
     # the single variant is mps_obstacle.yaml exactly (the reference run's config)
     assert single.config_hash == config_hash(load_config(CONFIGS / "mps_obstacle.yaml"))
     assert len(obstacle.points) == 7
+    region = load_sweep(SWEEPS / "avsp_region.yaml")
+    (base,) = [p for p in region.points
+               if p.variant == "lp" and p.axes["regions.0.distance"] == 0.02]  # fmt: skip
+    # its d = 0.02 m point is avsp_obstacle.yaml, the same run as vsp_vs_avsp's 5 mm avsp point
+    assert base.config_hash == config_hash(load_config(CONFIGS / "avsp_obstacle.yaml"))
+    assert len(region.points) == 4
     entry = load_sweep(SWEEPS / "entry_criterion.yaml")
     assert [m["column"] for m in entry.metrics] == [
         "front_rms", "front_rms[shift=0.2]", "n_diameters_final", "cpu_time", "mean_particles"
