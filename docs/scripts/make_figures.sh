@@ -36,6 +36,7 @@ runs() {
         # shellcheck disable=SC2086
         run "$name" vsp_still_tank --set method.anti_clustering.type=$ac
     done
+    NUMBA_NUM_THREADS=2 run vsp_dam_break_5s vsp_dam_break   # whole particle to 5 s, alone (~22 min)
     ln -sf paper/mps_obstacle.h5 runs/reference_mps_obstacle.h5
     # VSP dam break, whole particle and centre of mass, 5 s
     mpsframe sweep configs/sweeps/entry_criterion.yaml -o sweeps/entry_criterion --jobs 2 -q --resume
@@ -63,6 +64,8 @@ figures() {
     com=$(one "sweeps/entry_criterion/runs/com-*.h5")
     mpsframe compare $P/dam_break_fine.h5 "$whole" "$com" --curves n_fluid,wall_time,front \
         -o $F/vsp_dam_break_cost.png
+    mpsframe compare $P/dam_break_fine.h5 $P/vsp_dam_break_5s.h5 --curves n_fluid,wall_time,n_diameters \
+        -o $F/vsp_dam_break_5s_cost.png
     mpsframe compare "$whole" "$com" --curves n_diameters,n_diameters_interface,n_fluid,wall_time \
         -o $F/vsp_dam_break_diameters.png
     mpsframe compare "$whole" $P/vsp_dam_break_moving_1s.h5 $P/vsp_dam_break_moving_fast.h5 \
@@ -98,6 +101,7 @@ figures() {
 
     # tables of docs/vsp.md and docs/avsp.md
     python docs/scripts/vsp_study.py dam_break $P/dam_break_fine.h5 "$whole" "$com"
+    python docs/scripts/vsp_study.py dam_break $P/dam_break_fine.h5 $P/vsp_dam_break_5s.h5
     python docs/scripts/vsp_study.py obstacle "$single" "$vsp" "$avsp"
     python docs/scripts/vsp_study.py still_tank $P/still_tank_ac_none.h5 $P/still_tank_ac_paper.h5 \
         $P/still_tank_ac_self.h5
