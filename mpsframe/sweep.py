@@ -808,18 +808,10 @@ class _SweepModule(types.ModuleType):
     module is imported, the package attribute of that name is the module (Python sets it),
     so the module itself forwards calls."""
 
-    def __call__(
-        self,
-        path: str | Path,
-        out_dir: str | Path,
-        jobs: int = 1,
-        dask: str | None = None,
-        resume: bool = False,
-        overrides: list[str] | None = None,
-        *,
-        progress: bool = False,
-    ) -> list[dict[str, Any]]:
-        return sweep(path, out_dir, jobs, dask, resume, overrides, progress=progress)
+    def __call__(self, *args, **kwargs) -> list[dict[str, Any]]:
+        return sweep(*args, **kwargs)
+
+    __call__.__doc__ = sweep.__doc__
 
 
 sys.modules[__name__].__class__ = _SweepModule

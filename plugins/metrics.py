@@ -60,6 +60,22 @@ class FrontRMS(Metric):
             return float(front_rms(time[ok], front[ok], width, g, shift=self.params.shift))
 
 
+class _ColumnReduction(Metric):
+    """A metric that reduces one diagnostics column (``column``) with ``reduce``; ``missing``
+    when the run did not record it."""
+
+    column: str = ""
+    missing: float = NAN
+
+    @staticmethod
+    def reduce(values: np.ndarray) -> float:
+        raise NotImplementedError
+
+    def compute(self, run) -> float:
+        values = _diagnostic(run, self.column)
+        return self.missing if values is None else float(self.reduce(values))
+
+
 class CpuTime(Metric):
     """The run's wall time (s), as the run file records it."""
 
@@ -70,33 +86,24 @@ class CpuTime(Metric):
         return float(run.attrs.get("wall_time", NAN))
 
 
-class ParticleSteps(Metric):
+class ParticleSteps(_ColumnReduction):
     """Sum over the steps of the particle count: the work a run did."""
 
     name = "particle_steps"
     summary = "sum of n_particles over the steps"
-
-    def compute(self, run) -> float:
-        n = _diagnostic(run, "n_particles")
-        return 0.0 if n is None else float(n.sum())
+    column, missing, reduce = "n_particles", 0.0, staticmethod(np.sum)
 
 
-class MeanParticles(Metric):
+class MeanParticles(_ColumnReduction):
     name = "mean_particles"
     summary = "mean particle count over the steps"
-
-    def compute(self, run) -> float:
-        n = _diagnostic(run, "n_particles")
-        return NAN if n is None else float(n.mean())
+    column, reduce = "n_particles", staticmethod(np.mean)
 
 
-class MaxParticles(Metric):
+class MaxParticles(_ColumnReduction):
     name = "max_particles"
     summary = "largest particle count of any step"
-
-    def compute(self, run) -> float:
-        n = _diagnostic(run, "n_particles")
-        return NAN if n is None else float(n.max())
+    column, reduce = "n_particles", staticmethod(np.max)
 
 
 class VolumeDrift(Metric):
@@ -152,22 +159,20 @@ class TimeToDivergence(Metric):
         return float(end)
 
 
-class MaxVelocity(Metric):
+class MaxVelocity(_ColumnReduction):
     name = "max_velocity"
     summary = "largest fluid speed of any step (m/s)"
-
-    def compute(self, run) -> float:
-        u = _diagnostic(run, "max_velocity")
-        return NAN if u is None else float(u.max())
+    column, reduce = "max_velocity", staticmethod(np.max)
 
 
-class DiametersFinal(Metric):
+class DiametersFinal(_ColumnReduction):
     name = "n_diameters_final"
     summary = "distinct fluid diameters at the last step (1 for a single resolution)"
+    column, missing = "n_diameters", 1.0
 
-    def compute(self, run) -> float:
-        n = _diagnostic(run, "n_diameters")
-        return 1.0 if n is None else float(n[-1])
+    @staticmethod
+    def reduce(values: np.ndarray) -> float:
+        return values[-1]
 
 
 class BodyForceParams(Params):

@@ -25,19 +25,12 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+from mpsframe.output.hdf5 import FRAME_FIELDS
+
 XDMF_SUFFIX = ".xdmf"
-# Attribute order in each grid; datasets not listed follow in name order.
-ATTRIBUTE_ORDER = (
-    "velocity",
-    "pressure",
-    "number_density",
-    "volume",
-    "diameter",
-    "kind",
-    "id",
-    "status",
-    "region",
-)
+# Attribute order in each grid: the frame fields after position (the grid's geometry);
+# datasets not listed follow in name order.
+ATTRIBUTE_ORDER = tuple(name for name in FRAME_FIELDS if name != "position")
 
 # numpy kind -> XDMF NumberType (Precision is the item size).  Int with Precision 1 is what
 # meshio maps int8 to; ParaView reads it as a signed char.
