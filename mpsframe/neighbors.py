@@ -159,11 +159,13 @@ def _gather_neighbours(
                     dx = sorted_pos[s, 0] - xi
                     dy = sorted_pos[s, 1] - yi
                     hij = pair_h(hi, sorted_h[s])
-                    if dx * dx + dy * dy < f2 * hij * hij:
-                        j = order[s]
-                        if j != i:
-                            buffer[p] = j
-                            p += 1
+                    j = order[s]
+                    # branch-free compaction: about half the candidates are accepted, at
+                    # random, so a jump would be mispredicted; the slot written for a rejected
+                    # candidate is overwritten by the next (p - offsets[i] never exceeds the
+                    # candidates seen, so it stays inside the row's range)
+                    buffer[p] = j
+                    p += (dx * dx + dy * dy < f2 * hij * hij) & (j != i)
         counts[i] = p - offsets[i]
 
 
@@ -188,6 +190,20 @@ def _spread_bits(v):
 
 
 @njit(cache=True)
+def bounding_box(pos, n):
+    """(x_min, y_min, x_max, y_max) of the first ``n`` positions (numpy's axis-0 min and max of
+    an (n, 2) array took 0.2 ms of every neighbour build)."""
+    x0 = x1 = pos[0, 0]
+    y0 = y1 = pos[0, 1]
+    for i in range(1, n):
+        x0 = min(x0, pos[i, 0])
+        x1 = max(x1, pos[i, 0])
+        y0 = min(y0, pos[i, 1])
+        y1 = max(y1, pos[i, 1])
+    return x0, y0, x1, y1
+
+
+@njit(cache=True)
 def morton_codes(pos, n, x0, y0, inv_cell):
     """Z-order (Morton) code of each particle's cell: nearby particles get nearby codes."""
     out = np.empty(n, np.int64)
@@ -203,8 +219,8 @@ def spatial_order(pos: np.ndarray, n: int, cell: float) -> np.ndarray:
     (stable: particles of one cell keep their order)."""
     if n == 0:
         return np.zeros(0, np.int64)
-    lo = pos[:n].min(axis=0)
-    codes = morton_codes(pos, n, lo[0], lo[1], 1.0 / cell)
+    x0, y0, _, _ = bounding_box(pos, n)
+    codes = morton_codes(pos, n, x0, y0, 1.0 / cell)
     return np.argsort(codes, kind="stable")
 
 
@@ -232,11 +248,13 @@ def build_csr(
     rows are empty."""
     if n == 0:
         return np.zeros(1, np.int64), np.zeros(0, np.int32)
-    p = pos[:n]
-    lo = p.min(axis=0) - 1e-12
-    hi = p.max(axis=0)
+    x0, y0, x1, y1 = bounding_box(pos, n)
+    lo = (x0 - 1e-12, y0 - 1e-12)
+    hi = (x1, y1)
     level, top = _levels(h, n, MAX_LEVELS)
-    cell = np.where(top > 0, factor * top, 1.0)
+    # cells of half the level's largest cutoff: its 5 x 5 stencil holds 6.25 cutoff^2 of
+    # candidates, 3 x 3 cells of the full cutoff 9 cutoff^2
+    cell = np.where(top > 0, 0.5 * factor * top, 1.0)
     inv_cell = 1.0 / cell
     nx = np.where(top > 0, ((hi[0] - lo[0]) * inv_cell).astype(np.int64) + 1, 0)
     ny = np.where(top > 0, ((hi[1] - lo[1]) * inv_cell).astype(np.int64) + 1, 0)

@@ -64,14 +64,13 @@ def number_density(
             cut = support_ratio * hij
             pair_h_out[k] = hij
             r = np.sqrt(r2)
-            if r2 < cut * cut:
-                w = kernel(r, hij)
-                pair_r[k] = r
-                pair_w[k] = w
-            else:
-                w = 0.0
-                pair_r[k] = -1.0
-                pair_w[k] = 0.0
+            # selects, not jumps: a listed pair is inside or outside at random (the skin), so
+            # the kernel (zero beyond its support by definition) is evaluated for every pair
+            inside = r2 < cut * cut
+            w = kernel(r, hij)
+            w = w if inside else 0.0
+            pair_r[k] = r if inside else -1.0
+            pair_w[k] = w
             if not own_h or hij == hi:  # the pair's h is the particle's own
                 acc += w * vol[j]
             elif r2 < cut_own * cut_own:
@@ -121,17 +120,17 @@ def viscous_acceleration(
             r2 = dx * dx + dy * dy
             hij = pair_h(hi, h[j])
             cut = support_ratio * hij
-            if r2 >= cut * cut:
-                continue
             r = np.sqrt(r2)
-            a = pair_constant(c_lap, h_ref, hij, p_lap) * pair_weight(r, kernel(r, hij), vol[j])
+            w = kernel(r, hij)
+            w = w if r2 < cut * cut else 0.0  # a select (see number_density)
+            a = pair_constant(c_lap, h_ref, hij, p_lap) * pair_weight(r, w, vol[j])
             cx = (vel[j, 0] - vel[i, 0]) * a
             cy = (vel[j, 1] - vel[i, 1]) * a
             ax += cx
             ay += cy
-            if kind[j] != FLUID:
-                sx += cx
-                sy += cy
+            solid = kind[j] != FLUID
+            sx += cx if solid else 0.0
+            sy += cy if solid else 0.0
         out[i, 0] = nu * ax
         out[i, 1] = nu * ay
         out_solid[i, 0] = nu * sx

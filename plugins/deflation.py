@@ -26,75 +26,87 @@ from mpsframe_plugins.solvers_common import (
 )
 from numba import njit, prange
 
-#: An aggregate side of at least the kernel support keeps each row within 3 x 3 aggregates.
-MAX_AGGREGATES_PER_ROW = 16
-
 
 @njit(cache=True)
 def aggregate_of(coords, side):
-    """Aggregate index of every unknown (square cells of ``side``), numbered compactly in the
-    cells' row-major order (so that the coarse matrix is banded)."""
+    """Aggregates of the unknowns (square cells of ``side``), numbered compactly in the cells'
+    row-major order (so that the coarse matrix is banded): (aggregate of each unknown, number
+    of aggregates, cell column and row of each unknown, aggregate of each cell or -1, cells
+    per row)."""
     n = coords.shape[0]
     x0 = coords[:, 0].min()
     y0 = coords[:, 1].min()
     nx = int((coords[:, 0].max() - x0) / side) + 1
     ny = int((coords[:, 1].max() - y0) / side) + 1
-    cell = np.empty(n, np.int64)
-    used = np.zeros(nx * ny, np.int64)
+    cx = np.empty(n, np.int64)
+    cy = np.empty(n, np.int64)
+    used = np.full(nx * ny, -1, np.int64)
     for i in range(n):
-        cell[i] = int((coords[i, 1] - y0) / side) * nx + int((coords[i, 0] - x0) / side)
-        used[cell[i]] = 1
+        cx[i] = int((coords[i, 0] - x0) / side)
+        cy[i] = int((coords[i, 1] - y0) / side)
+        used[cy[i] * nx + cx[i]] = 0
     nc = 0
     for c in range(nx * ny):
-        if used[c]:
+        if used[c] == 0:
             used[c] = nc
             nc += 1
     agg = np.empty(n, np.int64)
     for i in range(n):
-        agg[i] = used[cell[i]]
-    return agg, nc
+        agg[i] = used[cy[i] * nx + cx[i]]
+    return agg, nc, cx, cy, used, nx
 
 
 @njit(cache=True, parallel=True)
-def _az_rows(indptr, indices, data, agg, az_cols, az_vals, az_len):
-    """Row i of A Z: the sums of A_ij over each aggregate its columns j fall in."""
-    for i in prange(indptr.shape[0] - 1):
+def _az_rows(indptr, indices, data, cx, cy, cell_aggregate, nx, reach, az_cols, az_vals):
+    """Row i of A Z: the sums of A_ij over each aggregate its columns j fall in, in slot
+    (dy + reach) (2 reach + 1) + dx + reach for the cell offset (dx, dy) of j from i: an
+    address, not a search (a search over the row's aggregates cost 5 SpMVs).  Slots of cells
+    without unknowns hold aggregate 0 with the value 0.  Returns the largest offset met: if it
+    exceeds ``reach`` (aggregates smaller than the coupling distance) the rows are incomplete
+    and the caller repeats with that reach."""
+    width = 2 * reach + 1
+    n_cells = cell_aggregate.shape[0]
+    n = indptr.shape[0] - 1
+    far = np.zeros(n, np.int64)
+    for i in prange(n):
+        for q in range(width * width):
+            az_vals[i, q] = 0.0
+            col = cx[i] + q % width - reach
+            c = (cy[i] + q // width - reach) * nx + col
+            a = cell_aggregate[c] if 0 <= c < n_cells and 0 <= col < nx else -1
+            az_cols[i, q] = a if a >= 0 else 0
         m = 0
         for k in range(indptr[i], indptr[i + 1]):
-            a = agg[indices[k]]
-            q = 0
-            while q < m and az_cols[i, q] != a:
-                q += 1
-            if q == m:
-                if m == az_cols.shape[1]:
-                    m = -1
-                    break
-                az_cols[i, m] = a
-                az_vals[i, m] = 0.0
-                m += 1
-            az_vals[i, q] += data[k]
-        az_len[i] = m
+            j = indices[k]
+            dx = cx[j] - cx[i]
+            dy = cy[j] - cy[i]
+            m = max(m, abs(dx), abs(dy))
+            if m <= reach:
+                az_vals[i, (dy + reach) * width + dx + reach] += data[k]
+        far[i] = m
+    return far.max() if n > 0 else 0
 
 
 @njit(cache=True)
-def _coarse_band(agg, az_cols, az_vals, az_len):
+def _coarse_band(agg, az_cols, az_vals):
     """The half bandwidth of E = Z^T A Z: the largest aggregate-index distance coupled."""
     band = 0
     for i in range(agg.shape[0]):
-        for q in range(az_len[i]):
-            band = max(band, abs(agg[i] - az_cols[i, q]))
+        for q in range(az_cols.shape[1]):
+            if az_vals[i, q] != 0.0:
+                band = max(band, abs(agg[i] - az_cols[i, q]))
     return band
 
 
 @njit(cache=True)
-def _coarse_matrix(agg, az_cols, az_vals, az_len, nc, band):
+def _coarse_matrix(agg, az_cols, az_vals, nc, band):
     """E's lower band: e[a, k] = E[a, a - k], k = 0..band."""
     e = np.zeros((nc, band + 1))
     for i in range(agg.shape[0]):
         a = agg[i]
-        for q in range(az_len[i]):
+        for q in range(az_cols.shape[1]):
             b = az_cols[i, q]
-            if b <= a:
+            if b <= a and az_vals[i, q] != 0.0:
                 e[a, a - b] += az_vals[i, q]
     return e
 
@@ -147,24 +159,24 @@ def _restrict(v, agg, nc):
 
 
 @njit(cache=True, parallel=True)
-def _subtract_az(w, az_cols, az_vals, az_len, e):
+def _subtract_az(w, az_cols, az_vals, e):
     for i in prange(w.shape[0]):
         s = 0.0
-        for q in range(az_len[i]):
+        for q in range(az_cols.shape[1]):
             s += az_vals[i, q] * e[az_cols[i, q]]
         w[i] -= s
 
 
 @njit(cache=True)
-def _deflate(w, agg, nc, az_cols, az_vals, az_len, chol):
+def _deflate(w, agg, nc, az_cols, az_vals, chol):
     """w <- (I - A Z E^-1 Z^T) w."""
     e = _coarse_solve(chol, _restrict(w, agg, nc))
-    _subtract_az(w, az_cols, az_vals, az_len, e)
+    _subtract_az(w, az_cols, az_vals, e)
 
 
 @njit(cache=True)
 def _deflated_cg(
-    indptr, indices, data, b, x, tol, maxiter, agg, nc, az_cols, az_vals, az_len, chol
+    indptr, indices, data, b, x, tol, maxiter, agg, nc, az_cols, az_vals, chol
 ):
     n = b.shape[0]
     bnorm = np.sqrt(np.dot(b, b))
@@ -174,7 +186,7 @@ def _deflated_cg(
     dinv = diagonal_inverse(indptr, indices, data, n)
     r = np.empty(n)
     residual(indptr, indices, data, x, b, r)
-    _deflate(r, agg, nc, az_cols, az_vals, az_len, chol)
+    _deflate(r, agg, nc, az_cols, az_vals, chol)
     rr = np.dot(r, r)
     it = 0
     if np.sqrt(rr) > tol * bnorm:
@@ -184,7 +196,7 @@ def _deflated_cg(
         ry = np.dot(r, y)
         while it < maxiter:
             matvec_dot(indptr, indices, data, p, w)
-            _deflate(w, agg, nc, az_cols, az_vals, az_len, chol)
+            _deflate(w, agg, nc, az_cols, az_vals, chol)
             pw = np.dot(p, w)
             if pw <= 0.0:
                 break
@@ -208,18 +220,21 @@ class DeflationSpace:
 
     def __init__(self, indptr, indices, data, coords, side: float) -> None:
         n = coords.shape[0]
-        self.agg, self.nc = aggregate_of(coords, side)
-        self.az_cols = np.empty((n, MAX_AGGREGATES_PER_ROW), np.int64)
-        self.az_vals = np.empty((n, MAX_AGGREGATES_PER_ROW))
-        self.az_len = np.empty(n, np.int64)
-        _az_rows(indptr, indices, data, self.agg, self.az_cols, self.az_vals, self.az_len)
-        if (self.az_len < 0).any():
-            raise ValueError(
-                f"deflation aggregates of side {side:g} m are smaller than the kernel support: "
-                "a PPE row touches more than 16 of them; raise method.pressure.deflation_cell"
-            )
-        band = _coarse_band(self.agg, self.az_cols, self.az_vals, self.az_len)
-        e = _coarse_matrix(self.agg, self.az_cols, self.az_vals, self.az_len, self.nc, band)
+        self.agg, self.nc, cx, cy, cell_aggregate, nx = aggregate_of(coords, side)
+        reach = 1  # aggregates at least as wide as the coupling distance (the default)
+        while True:
+            slots = (2 * reach + 1) ** 2
+            self.az_cols = np.empty((n, slots), np.int64)
+            self.az_vals = np.empty((n, slots))
+            needed = _az_rows(
+                indptr, indices, data, cx, cy, cell_aggregate, nx, reach, self.az_cols,
+                self.az_vals,
+            )  # fmt: skip
+            if needed <= reach:
+                break
+            reach = int(needed)
+        band = _coarse_band(self.agg, self.az_cols, self.az_vals)
+        e = _coarse_matrix(self.agg, self.az_cols, self.az_vals, self.nc, band)
         self.chol = _band_cholesky(e)
 
     def solve(self, indptr, indices, data, b, x, tol, maxiter):
@@ -235,6 +250,5 @@ class DeflationSpace:
             self.nc,
             self.az_cols,
             self.az_vals,
-            self.az_len,
             self.chol,
         )

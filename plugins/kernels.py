@@ -14,15 +14,17 @@ _ALPHA = 15.0 / (7.0 * np.pi)
 
 @pair_function
 def cubic_spline_weight(r: float, h: float) -> float:
-    """Eq. 3: alpha (2/3 - R^2 + R^3/2) for R <= 1, alpha (2 - R)^3 / 6 for R <= 2, R = r/h."""
-    q = r / h
-    alpha = _ALPHA / (h * h)
-    if q <= 1.0:
-        return alpha * (2.0 / 3.0 - q * q + 0.5 * q * q * q)
-    if q <= 2.0:
-        t = 2.0 - q
-        return alpha * t * t * t / 6.0
-    return 0.0
+    """Eq. 3: alpha (2/3 - R^2 + R^3/2) for R <= 1, alpha (2 - R)^3 / 6 for R <= 2, R = r/h.
+
+    Written without branches, as alpha ((2 - R)_+^3 - 4 (1 - R)_+^3) / 6 (the same cubic on
+    each piece, zero beyond 2h): the pair loops then compile to selects instead of
+    mispredicted jumps, which made the kernel half the cost of the number density.
+    """
+    inv_h = 1.0 / h
+    q = r * inv_h
+    a = max(2.0 - q, 0.0)
+    b = max(1.0 - q, 0.0)
+    return _ALPHA * inv_h * inv_h * (a * a * a - 4.0 * b * b * b) * (1.0 / 6.0)
 
 
 @pair_function
