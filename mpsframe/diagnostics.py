@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from mpsframe.operators import fluid_neighbourhood, fluid_summary
 from mpsframe.phases import StepReport
@@ -52,16 +53,28 @@ def dam_break_front(state, close_count: np.ndarray, l0: float, min_neighbours: i
     in the first column (x < l0) at the left wall.  From the left wall's inner face (x = 0) and
     the floor (y = 0).
     """
-    n = state.n
-    ok = (state.kind[:n] == Kind.FLUID) & (close_count[:n] >= min_neighbours)
-    if not ok.any():
+    return _front(
+        state.position, state.diameter, state.kind, close_count, state.n, l0, min_neighbours,
+        np.int8(Kind.FLUID),
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def _front(pos, diam, kind, close_count, n, l0, min_neighbours, fluid):
+    front = -np.inf
+    height = -np.inf
+    found = False
+    for i in range(n):
+        if kind[i] != fluid or close_count[i] < min_neighbours:
+            continue
+        found = True
+        half = 0.5 * diam[i]
+        front = max(front, pos[i, 0] + half)
+        if pos[i, 0] < l0:
+            height = max(height, pos[i, 1] + half)
+    if not found:
         return np.nan, np.nan
-    pos = state.position[:n][ok]
-    half = 0.5 * state.diameter[:n][ok]
-    front = float((pos[:, 0] + half).max())
-    column = pos[:, 0] < l0
-    height = float((pos[column, 1] + half[column]).max()) if column.any() else 0.0
-    return front, height
+    return front, height if height > -np.inf else 0.0
 
 
 @dataclass(frozen=True)

@@ -9,9 +9,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from mpsframe.state import Kind, ParticleState
 from mpsframe.timestep import max_fluid_speed
+
+_FLUID = np.int8(Kind.FLUID)
 
 
 class Diverged(RuntimeError):
@@ -49,25 +52,46 @@ class StabilityGuard:
         """Finite fields, fluid speed within ``max_velocity``, every fluid particle in the
         domain."""
         s = state
-        n = s.n
         where = (step, time)
-        if not (np.isfinite(s.position[:n]).all() and np.isfinite(s.velocity[:n]).all()):
+        (x0, x1), (y0, y1) = self.domain
+        finite_motion, finite_p, speed, outside, first = _scan(
+            s.position, s.velocity, s.pressure, s.kind, s.n, x0, x1, y0, y1
+        )
+        if not finite_motion:
             raise Diverged(*where, "non-finite position or velocity")
-        if not np.isfinite(s.pressure[:n]).all():
+        if not finite_p:
             raise Diverged(*where, "non-finite pressure")
-        speed = max_fluid_speed(s)
         limit = self.max_velocity
         if speed > limit:
             raise Diverged(
                 *where, f"max |u| = {speed:.3g} m/s exceeds stability.max_velocity = {limit:g}"
             )
-        (x0, x1), (y0, y1) = self.domain
-        pos = s.position[:n][s.kind[:n] == Kind.FLUID]
-        outside = (pos[:, 0] < x0) | (pos[:, 0] > x1) | (pos[:, 1] < y0) | (pos[:, 1] > y1)
-        if outside.any():
-            p = pos[np.flatnonzero(outside)[0]]
+        if outside:
+            p = s.position[first]
             raise Diverged(
                 *where,
-                f"{int(outside.sum())} fluid particle(s) left the domain (one at x = "
+                f"{outside} fluid particle(s) left the domain (one at x = "
                 f"{p[0]:.4g}, y = {p[1]:.4g} m)",
             )
+
+
+@njit(cache=True)
+def _scan(pos, vel, p, kind, n, x0, x1, y0, y1):
+    """One pass for :meth:`StabilityGuard.check_state`: (positions and velocities finite,
+    pressures finite, max fluid |u|, fluid particles outside the box, the first of them)."""
+    finite_motion = True
+    finite_p = True
+    speed2 = 0.0
+    outside = 0
+    first = -1
+    for i in range(n):
+        finite_motion &= np.isfinite(pos[i, 0] + pos[i, 1] + vel[i, 0] + vel[i, 1])
+        finite_p &= np.isfinite(p[i])
+        if kind[i] != _FLUID:
+            continue
+        speed2 = max(speed2, vel[i, 0] * vel[i, 0] + vel[i, 1] * vel[i, 1])
+        if pos[i, 0] < x0 or pos[i, 0] > x1 or pos[i, 1] < y0 or pos[i, 1] > y1:
+            outside += 1
+            if first < 0:
+                first = i
+    return finite_motion, finite_p, np.sqrt(speed2), outside, first

@@ -319,16 +319,13 @@ def fluid_neighbourhood(pos, diam, kind, partner_index, rows, indptr, indices, r
         b = np.inf
         for k in range(indptr[i], indptr[i + 1]):
             j = indices[k]
-            if kind[j] != FLUID:
-                continue
             dx = pos[j, 0] - pos[i, 0]
             dy = pos[j, 1] - pos[i, 1]
             d = dx * dx + dy * dy
             lim = radius * 0.5 * (diam[i] + diam[j])
-            if d < lim * lim:
-                m += 1
-            if d < b and j != partner_index[i]:
-                b = d
+            fluid_j = kind[j] == FLUID
+            m += fluid_j & (d < lim * lim)  # counts and selects: no mispredicted jumps
+            b = min(b, d) if fluid_j and j != partner_index[i] else b
         close_count[i] = m
         best[q] = b
     return np.sqrt(best.min()) if rows.shape[0] > 0 else np.inf

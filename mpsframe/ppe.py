@@ -93,8 +93,10 @@ def _fill_rows(
         div = 0.0
         for q in range(indptr[i], indptr[i + 1]):
             r = pair_r[q]
-            if r < 0.0:  # beyond the pair's support
-                continue
+            # beyond the pair's support (r = -1): no term, by selects rather than a jump (a
+            # skin pair comes at random); r = 1 keeps the geometry finite there
+            inside = r >= 0.0
+            r = r if inside else 1.0
             j = indices[q]
             dx = pos[j, 0] - pos[i, 0]
             dy = pos[j, 1] - pos[i, 1]
@@ -102,8 +104,9 @@ def _fill_rows(
             hij = pair_h[q]
             cg = pair_constant(c_grad, h_ref, hij, p_grad)
             du = (vel[j, 0] - vel[i, 0]) * dx + (vel[j, 1] - vel[i, 1]) * dy
-            div += cg * du * grad_geometry(r, w, vol[j])
-            if kind[j] == DUMMY:
+            g = grad_geometry(r, w, vol[j])
+            div += cg * du * g if inside else 0.0
+            if kind[j] == DUMMY or not inside:
                 continue
             a = pair_constant(c_lap, h_ref, hij, p_lap) * lap_weight(r, w, vol[j])
             diag += a

@@ -77,13 +77,21 @@ def _collision_impulses(
 
 
 @njit(cache=True, parallel=True)
-def _apply(pos, vel, dv, rows, dt):
+def _apply(pos, vel, dv, dv_solid, vol, hits, rows, dt):
+    """Apply the velocity changes; returns (sum V dv_solid (x, y), colliding pairs)."""
+    sx = 0.0
+    sy = 0.0
+    m = 0
     for q in prange(rows.shape[0]):
         i = rows[q]
         vel[i, 0] += dv[i, 0]
         vel[i, 1] += dv[i, 1]
         pos[i, 0] += dt * dv[i, 0]
         pos[i, 1] += dt * dv[i, 1]
+        sx += vol[i] * dv_solid[i, 0]
+        sy += vol[i] * dv_solid[i, 1]
+        m += hits[i]
+    return sx, sy, m
 
 
 class PairwiseParams(Params):
@@ -123,17 +131,23 @@ class PairwiseCollision(Collision):
             p.fluid_wall, p.restitution, self._dv, self._dv_solid, self._dv_body,
             self._hit_body, self._hits,
         )  # fmt: skip
-        _apply(state.position, state.velocity, self._dv, rows, dt)
-        mass = rho * state.volume[rows]
-        impulse = (mass[:, None] * self._dv_solid[rows]).sum(axis=0)
+        sx, sy, n_hits = _apply(
+            state.position, state.velocity, self._dv, self._dv_solid, state.volume, self._hits,
+            rows, dt,
+        )  # fmt: skip
+        impulse = rho * np.array([sx, sy])
         n_bodies = int(state.body[: state.n].max()) + 1 if state.n else 0
         on_bodies = np.zeros((max(n_bodies, 0), 2))
-        hit = self._hit_body[rows]
-        if n_bodies > 0 and (hit >= 0).any():
-            # the body receives minus the fluid's impulse (a particle touching two bodies at
-            # once is booked to the last one)
-            np.add.at(on_bodies, hit[hit >= 0], -(mass[:, None] * self._dv_body[rows])[hit >= 0])
-        return CollisionStats(int(self._hits[rows].sum()), impulse, on_bodies)
+        if n_bodies > 0:
+            hit = self._hit_body[rows]
+            if (hit >= 0).any():
+                # the body receives minus the fluid's impulse (a particle touching two bodies
+                # at once is booked to the last one)
+                mass = rho * state.volume[rows]
+                np.add.at(
+                    on_bodies, hit[hit >= 0], -(mass[:, None] * self._dv_body[rows])[hit >= 0]
+                )
+        return CollisionStats(int(n_hits), impulse, on_bodies)
 
 
 class NoCollision(Collision):
