@@ -130,13 +130,21 @@ def _deflation_costs(s, side: float, q: np.ndarray, repeats: int) -> dict:
     t_total, space = _best(
         lambda: dfl.DeflationSpace(s.indptr, s.indices, s.data, s.coordinates, side), repeats
     )
-    nc, agg, cols, vals, lens = space.nc, space.agg, space.az_cols, space.az_vals, space.az_len
-    t_agg = _best(lambda: dfl.aggregate_of(s.coordinates, side), repeats)[0]
-    t_az = _best(lambda: dfl._az_rows(s.indptr, s.indices, s.data, agg, cols, vals, lens), repeats)
-    t_e, e = _best(lambda: dfl._coarse_matrix(agg, cols, vals, lens, nc), repeats)
-    t_chol = _best(lambda: np.linalg.cholesky(e), repeats)[0]
+    nc, agg, cols, vals = space.nc, space.agg, space.az_cols, space.az_vals
+    t_agg, grid = _best(lambda: dfl.aggregate_of(s.coordinates, side), repeats)
+    _, _, cx, cy, cell_aggregate, nx = grid
+    reach = (int(round(np.sqrt(cols.shape[1]))) - 1) // 2
+    t_az = _best(
+        lambda: dfl._az_rows(
+            s.indptr, s.indices, s.data, cx, cy, cell_aggregate, nx, reach, cols, vals
+        ),
+        repeats,
+    )
+    band = space.chol.shape[1] - 1
+    t_e, e = _best(lambda: dfl._coarse_matrix(agg, cols, vals, nc, band), repeats)
+    t_chol = _best(lambda: dfl._band_cholesky(e.copy()), repeats)[0]
     w = q.copy()
-    t_deflate = _best(lambda: dfl._deflate(w, agg, nc, cols, vals, lens, space.chol), 20)[0]
+    t_deflate = _best(lambda: dfl._deflate(w, agg, nc, cols, vals, space.chol, q), 20)[0]
     t_coarse = _best(lambda: dfl._coarse_solve(space.chol, np.ones(nc)), 20)[0]
     return {
         "aggregates": int(nc),

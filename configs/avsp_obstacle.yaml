@@ -19,6 +19,9 @@ bodies:
     motion: {type: sinusoidal, amplitude: [-0.5, 0.0], frequency: 1.0}
 method:
   refinement: {type: whole_particle}
+  # the collision these runs were measured with (docs/avsp.md, docs/vsp.md); the swept,
+  # three-pass default is measured on the single-resolution dam break only
+  collision: {type: pairwise, swept: false, passes: 1}
   surface: {type: nsd, threshold: 1.0e-2}
 intervals: {coarse: auto, fine: [0.0229, 0.9286], eq23: printed}
 regions:

@@ -11,6 +11,9 @@ scene:
 fluid: {rho: 988.0, nu: 1.0e-6, g: 0.0}
 method:
   refinement: {type: whole_particle}
+  # the collision these runs were measured with (docs/avsp.md, docs/vsp.md); the swept,
+  # three-pass default is measured on the single-resolution dam break only
+  collision: {type: pairwise, swept: false, passes: 1}
   smoothing: {type: fixed}      # the paper's method (the test reproduces its §4.1)
   coalescing: {type: nearest}
 intervals: auto

@@ -13,8 +13,8 @@ method:
   laplacian: {type: koshizuka}
   pressure: {type: cg, tol: 1.0e-8}
   surface: {type: nsd, threshold: 1.0e-3}
-  collision: {type: pairwise, fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2}
+  collision: {type: pairwise, fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2, swept: true, passes: 3}
   ppe: {gamma: 0.008, negative_pressure: clamp}
-time: {end: 1.0, cfl: 0.2, dt_max: 1.0e-3}
+time: {end: 1.0, cfl: 0.5, dt_max: 1.0e-3}  # cfl: configs/sweeps/collision_swept.yaml
 output: {frame_interval: 0.02}
 diagnostics: {dam_break: true}

@@ -12,6 +12,9 @@ scene:
 fluid: {rho: 988.0, nu: 1.0e-6, g: 9.8}
 method:
   refinement: {type: whole_particle}
+  # the collision these runs were measured with (docs/avsp.md, docs/vsp.md); the swept,
+  # three-pass default is measured on the single-resolution dam break only
+  collision: {type: pairwise, swept: false, passes: 1}
   surface: {type: nsd, threshold: 1.0e-2}
   smoothing: {type: per_particle, slope: 0.25}
 intervals: {coarse: auto, fine: [0.0229, 0.9286], eq23: printed}

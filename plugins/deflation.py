@@ -7,8 +7,9 @@ aggregates, spans the deflation space.  With E = Z^T A Z (small, dense, Cholesky
 step) and P = I - A Z E^-1 Z^T, CG solves P A x~ = P b and the solution is
 x = x~ + Z E^-1 Z^T (b - A x~) (Tang, Nabben, Vuik & Erlangga, J. Sci. Comput. 39, 2009).
 P A = A P^T, so the recursive residual is the true residual of the final x.  The aggregates
-are numbered row by row of their cells, so E is banded (an aggregate couples only with its
-neighbours, at most one row of cells away): its Cholesky factor is banded too, and each
+are numbered row by row of their cells (column by column if the columns are shorter), so E is
+banded (an aggregate couples only with its neighbours, at most one row of cells away): its
+Cholesky factor is banded too, and each
 iteration costs one SpMV plus O(n) aggregate sums and an O(n_coarse x band) triangular solve
 (a dense factor grew as n_coarse^3 per step and n_coarse^2 per iteration, which is what made
 L/80 and finer slow).
@@ -29,8 +30,9 @@ from numba import njit, prange
 
 @njit(cache=True)
 def aggregate_of(coords, side):
-    """Aggregates of the unknowns (square cells of ``side``), numbered compactly in the cells'
-    row-major order (so that the coarse matrix is banded): (aggregate of each unknown, number
+    """Aggregates of the unknowns (square cells of ``side``), numbered compactly row by row of
+    cells, or column by column if that is shorter (so that the coarse matrix has a narrow
+    band): (aggregate of each unknown, number
     of aggregates, cell column and row of each unknown, aggregate of each cell or -1, cells
     per row)."""
     n = coords.shape[0]
@@ -45,8 +47,11 @@ def aggregate_of(coords, side):
         cx[i] = int((coords[i, 0] - x0) / side)
         cy[i] = int((coords[i, 1] - y0) / side)
         used[cy[i] * nx + cx[i]] = 0
+    # number along the shorter side first: the band of E is then about reach x that side
     nc = 0
-    for c in range(nx * ny):
+    columns_first = ny < nx
+    for t in range(nx * ny):
+        c = (t % ny) * nx + t // ny if columns_first else t
         if used[c] == 0:
             used[c] = nc
             nc += 1
@@ -159,19 +164,23 @@ def _restrict(v, agg, nc):
 
 
 @njit(cache=True, parallel=True)
-def _subtract_az(w, az_cols, az_vals, e):
+def _subtract_az(w, az_cols, az_vals, e, p):
+    """w <- w - (A Z) e; returns p . w (the CG's dot product, in the same pass)."""
+    pw = 0.0
     for i in prange(w.shape[0]):
         s = 0.0
         for q in range(az_cols.shape[1]):
             s += az_vals[i, q] * e[az_cols[i, q]]
         w[i] -= s
+        pw += p[i] * w[i]
+    return pw
 
 
 @njit(cache=True)
-def _deflate(w, agg, nc, az_cols, az_vals, chol):
-    """w <- (I - A Z E^-1 Z^T) w."""
+def _deflate(w, agg, nc, az_cols, az_vals, chol, p):
+    """w <- (I - A Z E^-1 Z^T) w; returns p . w."""
     e = _coarse_solve(chol, _restrict(w, agg, nc))
-    _subtract_az(w, az_cols, az_vals, e)
+    return _subtract_az(w, az_cols, az_vals, e, p)
 
 
 @njit(cache=True)
@@ -186,8 +195,7 @@ def _deflated_cg(
     dinv = diagonal_inverse(indptr, indices, data, n)
     r = np.empty(n)
     residual(indptr, indices, data, x, b, r)
-    _deflate(r, agg, nc, az_cols, az_vals, chol)
-    rr = np.dot(r, r)
+    rr = _deflate(r, agg, nc, az_cols, az_vals, chol, r)
     it = 0
     if np.sqrt(rr) > tol * bnorm:
         y = r * dinv
@@ -196,8 +204,7 @@ def _deflated_cg(
         ry = np.dot(r, y)
         while it < maxiter:
             matvec_dot(indptr, indices, data, p, w)
-            _deflate(w, agg, nc, az_cols, az_vals, chol)
-            pw = np.dot(p, w)
+            pw = _deflate(w, agg, nc, az_cols, az_vals, chol, p)
             if pw <= 0.0:
                 break
             ry_new, rr = cg_update(ry / pw, p, w, x, r, y, dinv)
@@ -206,10 +213,13 @@ def _deflated_cg(
                 break
             cg_direction(ry_new / ry, p, y)
             ry = ry_new
-    # x <- x + Z E^-1 Z^T (b - A x)
-    t = np.empty(n)
-    residual(indptr, indices, data, x, b, t)
-    e = _coarse_solve(chol, _restrict(t, agg, nc))
+    # x <- x + Z E^-1 Z^T (b - A x), with Z^T A x = (A Z)^T x (A is symmetric): the rows of
+    # A Z instead of one more SpMV
+    c = _restrict(b, agg, nc)
+    for i in range(n):
+        for q in range(az_cols.shape[1]):
+            c[az_cols[i, q]] -= az_vals[i, q] * x[i]
+    e = _coarse_solve(chol, c)
     for i in range(n):
         x[i] += e[agg[i]]
     return it, np.sqrt(rr) / bnorm

@@ -136,6 +136,37 @@ class NearestPair(Metric):
         return float(values.min() / float(run.config["scene"]["l0"]))
 
 
+class PairedShareParams(Params):
+    distance: float = Field(
+        0.5, gt=0, description="a particle is paired if its nearest fluid neighbour is closer "
+        "than this many of its diameters (0.5: the collision distance)"
+    )
+
+
+class PairedShare(Metric):
+    """Mean over the frames (after the first) of the share of fluid particles whose nearest
+    fluid neighbour is closer than ``distance`` x their diameter: how much of the fluid is
+    clustered, where ``nearest_pair`` gives the single worst pair of the run."""
+
+    name = "paired_share"
+    summary = "mean share of fluid particles closer than 0.5 diameters to a neighbour, frames"
+    Params = PairedShareParams
+
+    def compute(self, run) -> float:
+        from scipy.spatial import cKDTree
+
+        shares = []
+        for k in range(1, len(run)):
+            frame = run.frame(k)
+            fluid = frame.mask("fluid")
+            x, d = frame["position"][fluid], frame["diameter"][fluid]
+            if x.shape[0] < 2:
+                continue
+            gap = cKDTree(x).query(x, k=2)[0][:, 1]
+            shares.append(float(np.mean(gap < self.params.distance * d)))
+        return float(np.mean(shares)) if shares else NAN
+
+
 class PPEIterations(_ColumnReduction):
     name = "ppe_iterations"
     summary = "mean PPE solver iterations per step"
@@ -337,6 +368,7 @@ def mpsframe_register_components():
         VolumeDrift,
         WallPenetrations,
         NearestPair,
+        PairedShare,
         PPEIterations,
         PressureNoise,
         DensityError,

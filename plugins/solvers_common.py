@@ -8,13 +8,18 @@ from numba import njit, prange
 
 @njit(cache=True, parallel=True)
 def diagonal_inverse(indptr, indices, data, n):
-    """1 / A_ii (1 where the diagonal is zero): the Jacobi preconditioner."""
+    """1 / A_ii (1 where the diagonal is zero): the Jacobi preconditioner.  A row that starts
+    with its diagonal (as the PPE assembly writes them) is not searched; the preconditioner
+    only sets the convergence rate, never the solution."""
     out = np.empty(n)
     for i in prange(n):
         d = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            if indices[k] == i:
-                d += data[k]
+        if indptr[i] < indptr[i + 1] and indices[indptr[i]] == i:
+            d = data[indptr[i]]
+        else:
+            for k in range(indptr[i], indptr[i + 1]):
+                if indices[k] == i:
+                    d += data[k]
         out[i] = 1.0 / d if d != 0.0 else 1.0
     return out
 

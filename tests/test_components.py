@@ -77,3 +77,83 @@ def test_body_solid_depth_covers_the_kernels_support(kernel, layers):
     assert (kind[depth < l0] == Kind.WALL).all() and (kind[depth > l0] == Kind.DUMMY).all()
     fixed = cls(cls.Params(shape=params.shape, layers=2), make_context(l0, kernel))
     assert (-fixed.signed_distance(fixed.particles()[0], 0.0)).max() == pytest.approx(1.5 * l0)
+
+
+def _head_on_pair(offset: float, dt: float, speed: float, l0: float = 0.005):
+    """Two fluid particles at r^n = (0, 0) and (l0, offset) moving towards each other along x
+    at ``speed`` each, given (as the collision step receives them) at r* = r^n + dt u*."""
+    state = ParticleState.allocate(2)
+    start = np.array([[0.0, 0.0], [l0, offset]])
+    vel = np.array([[speed, 0.0], [-speed, 0.0]])
+    state.add(start + dt * vel, Kind.FLUID, l0, velocity=vel)
+    nb = NeighbourList.single(4 * l0)
+    nb.update(state)
+    return state, nb
+
+
+@pytest.mark.parametrize("swept", [True, False])
+def test_swept_collision_stops_a_pair_that_would_cross_within_one_step(swept):
+    """dt u = 0.8 l0 each: the pair passes through itself and ends 0.6 l0 apart, beyond the
+    0.5 l0 contact distance.  Swept, the contact is found on the way: the velocities reverse
+    with restitution e (u = -/+ e v) and the predicted positions move with the change, so the
+    pair ends on its own sides at l0 + 2 e dt v; the end-of-step test misses it."""
+    l0, dt, v, e = 0.005, 1e-3, 4.0, 0.2
+    state, nb = _head_on_pair(0.0, dt, v, l0)
+    collision = make_component("collision", "pairwise", l0=l0, swept=swept)
+    stats = collision.apply(state, nb, dt, 1000.0)
+    x = state.position[:2, 0]
+    if not swept:
+        assert stats.n_collisions == 0
+        assert x[0] > x[1]  # crossed
+        return
+    assert stats.n_collisions == 2  # one contact seen from each side
+    np.testing.assert_allclose(state.velocity[:2, 0], [-e * v, e * v], rtol=1e-12)
+    np.testing.assert_allclose(x[1] - x[0], l0 + 2 * e * dt * v, rtol=1e-12)
+    assert state.velocity[:2].sum(axis=0) == pytest.approx([0.0, 0.0], abs=1e-15)
+
+
+def test_swept_collision_leaves_a_pair_that_passes_wide_alone():
+    """Lateral offset 0.6 l0 > 0.5 l0: the paths never come within the contact distance."""
+    l0, dt, v = 0.005, 1e-3, 4.0
+    state, nb = _head_on_pair(0.6 * l0, dt, v, l0)
+    before = state.velocity[:2].copy()
+    stats = make_component("collision", "pairwise", l0=l0).apply(state, nb, dt, 1000.0)
+    assert stats.n_collisions == 0
+    np.testing.assert_array_equal(state.velocity[:2], before)
+
+
+def test_later_collision_passes_visit_only_rows_near_contacts_with_the_same_result():
+    """Passes after the first run over the particles hit in the previous pass and their
+    neighbours only: the others cannot change.  The result is bit for bit that of every row
+    in every pass (the full Jacobi passes written out here), momentum included."""
+    from mpsframe_plugins.collisions import _apply, _collision_impulses
+
+    def cloud():
+        rng = np.random.default_rng(7)
+        state = ParticleState.allocate(400)
+        pts = rng.uniform(0, 0.1, (300, 2))
+        state.add(pts, Kind.FLUID, 0.005, velocity=rng.normal(0, 2, (300, 2)))
+        state.add(np.column_stack([np.linspace(0, 0.1, 40), np.zeros(40)]), Kind.WALL, 0.005)
+        nb = NeighbourList.single(0.02)
+        nb.update(state)
+        return state, nb
+
+    dt, passes = 2e-3, 3
+    state, nb = cloud()
+    stats = make_component("collision", "pairwise", l0=0.005, passes=passes).apply(
+        state, nb, dt, 1000.0
+    )
+    ref, nb_ref = cloud()
+    n = ref.capacity
+    dv, dvs, dvb = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))
+    hit_body, hits = np.zeros(n, np.int64), np.zeros(n, np.int64)
+    rows = nb_ref.fluid_rows
+    for _ in range(passes):
+        _collision_impulses(
+            ref.position, ref.velocity, ref.volume, ref.diameter, ref.kind, ref.body, rows,
+            nb_ref.indptr, nb_ref.indices, 0.5, 0.9, 0.2, dt, True, dv, dvs, dvb, hit_body, hits,
+        )  # fmt: skip
+        _apply(ref.position, ref.velocity, dv, dvs, ref.volume, hits, rows, dt)
+    assert stats.n_collisions > 0
+    np.testing.assert_array_equal(state.velocity[: state.n], ref.velocity[: ref.n])
+    np.testing.assert_array_equal(state.position[: state.n], ref.position[: ref.n])

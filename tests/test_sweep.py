@@ -282,7 +282,7 @@ def test_shipped_sweeps_have_the_intended_points():
         "vsp_vs_avsp.yaml", "entry_criterion.yaml", "surface_gradient.yaml", "stability.yaml",
         "avsp_region.yaml", "time_step.yaml", "time_step_scenes.yaml",
         "time_step_obstacle.yaml", "time_step_l80.yaml", "ppe_tolerance.yaml",
-        "wall_pressure_noise.yaml",
+        "wall_pressure_noise.yaml", "collision_swept.yaml",
     }  # fmt: skip
     stability = load_sweep(SWEEPS / "stability.yaml")
     assert len(stability.points) == 7 * 5 * 3
@@ -312,6 +312,12 @@ def test_shipped_sweeps_have_the_intended_points():
     assert len(region.points) == 6
     assert len(load_sweep(SWEEPS / "time_step.yaml").points) == 12
     assert len(load_sweep(SWEEPS / "ppe_tolerance.yaml").points) == 6
+    collision = load_sweep(SWEEPS / "collision_swept.yaml")
+    assert {(p.config["method"]["collision"]["swept"], p.config["method"]["collision"]["passes"],
+             p.axes["time.cfl"]) for p in collision.points} == {
+        (swept, passes, cfl) for swept, passes in ((True, 1), (False, 1), (True, 3))
+        for cfl in (0.2, 0.5, 0.7, 1.0)
+    }  # fmt: skip
     entry = load_sweep(SWEEPS / "entry_criterion.yaml")
     assert [m["column"] for m in entry.metrics] == [
         "front_rms", "front_rms[shift=0.2]", "n_diameters_final", "run_wall_time",

@@ -135,3 +135,35 @@ def test_pressure_noise_of_a_probe_is_its_flicker_about_the_moving_mean():
     assert noise == pytest.approx(20.0 / scale, rel=0.02)
     assert math.isnan(_metric("pressure_noise", probe="P2").compute(run))
     assert math.isnan(_metric("pressure_noise", probe="P1", start=1.0).compute(run))
+
+
+class _Frame:
+    def __init__(self, position: np.ndarray, diameter: float) -> None:
+        self.data = {"position": position, "diameter": np.full(len(position), diameter)}
+
+    def mask(self, kind: str) -> np.ndarray:
+        return np.ones(len(self.data["position"]), bool)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.data[name]
+
+
+class _Frames(SimpleNamespace):
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    def frame(self, k: int) -> _Frame:
+        return self.frames[k]
+
+
+def test_paired_share_counts_the_particles_closer_than_half_a_diameter():
+    """A 10 x 10 lattice of spacing l0 has no pairs; moving one particle to 0.3 l0 from its
+    neighbour pairs two of 100 in that frame; the first frame (the initial state) does not
+    count, so the mean over the other two frames is 1 %."""
+    l0 = 0.002
+    lattice = l0 * np.array([(i, j) for i in range(10) for j in range(10)], float)
+    paired = lattice.copy()
+    paired[0] = paired[1] - [0.0, 0.3 * l0]  # (0, 0) moves to 0.3 l0 below (0, l0)
+    run = _Frames(frames=[_Frame(paired, l0), _Frame(lattice, l0), _Frame(paired, l0)])
+    assert _metric("paired_share").compute(run) == pytest.approx(0.01, rel=1e-12)
+    assert _metric("paired_share", distance=0.2).compute(run) == 0.0

@@ -18,4 +18,6 @@ metrics:
   - ppe_iterations
   - wall_penetrations
   - nearest_pair
+  - paired_share
+  - volume_drift
   - run_wall_time
