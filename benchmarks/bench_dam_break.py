@@ -9,10 +9,11 @@
 
 For each resolution: a short warm-up run in the same process (numba compilation, or loading
 the on-disk cache, reported as ``jit_time``), then the timed run to ``--end`` seconds with
-the config's Courant number and the PPE solved to 1e-8.  Reported: particle-steps/s over all
-particles and over fluid only, the time by phase (the rest of the wall time is output:
-frames, diagnostics, XDMF), the peak memory, PPE iterations per step, neighbour-list builds,
-and the ratio of the step time to one bare numba pass over the neighbour list (a floor for
+the config's Courant number and the PPE solved to 1e-8 (``--tol``; the dam-break configs
+solve to 1e-6).  Reported: particle-steps/s over all particles and over fluid only, the time
+by phase (the rest of the wall time is output: frames, diagnostics, XDMF), the peak memory,
+PPE iterations per step, neighbour-list builds, and the ratio of the step time to one bare
+numba pass over the neighbour list (a floor for
 any neighbour-based method).  The bare pass is timed (best of 30) every 0.05 s of simulated
 time during the run, since the list shrinks as the column collapses; that probe time is
 excluded from the reported wall time.  ``cpu`` records how many cores the process kept busy,
@@ -142,6 +143,12 @@ def main() -> None:
     ap.add_argument("--end", type=float, default=1.0)
     ap.add_argument("--set", action="append", default=[], help="config override for every case")
     ap.add_argument(
+        "--tol",
+        default="1e-8",
+        help="PPE tolerance of the timed runs (issue 11 quotes speeds at 1e-8; 'config': the "
+        "config's own, which is what a user's run solves to)",
+    )
+    ap.add_argument(
         "-o", "--output", default=str(ROOT / "benchmarks" / "results" / "dam_break.json")
     )
     args = ap.parse_args()
@@ -151,7 +158,8 @@ def main() -> None:
     results = {"machine": {}, "load_average_at_start": os.getloadavg(), "cases": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for label, path in cases:
-            res = measure(path, end, args.set, Path(tmp))
+            tol = [] if args.tol == "config" else [f"method.pressure.tol={args.tol}"]
+            res = measure(path, end, [*tol, *args.set], Path(tmp))
             results["cases"][label] = res
             print(
                 f"{label}: {res['particles']:.0f} particles ({res['fluid_particles']:.0f} fluid), "

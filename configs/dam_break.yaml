@@ -11,7 +11,7 @@ method:
   kernel: {type: cubic_spline, h_factor: 2.1}
   gradient: {type: momentum_conserving}
   laplacian: {type: koshizuka}
-  pressure: {type: cg, tol: 1.0e-8}
+  pressure: {type: cg, tol: 1.0e-6}  # 1e-8 buys nothing measurable: sweeps/ppe_tolerance.yaml
   surface: {type: nsd, threshold: 1.0e-3}
   collision: {type: pairwise, fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2, swept: true, passes: 3}
   ppe: {gamma: 0.008, negative_pressure: clamp}

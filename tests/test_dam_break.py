@@ -70,8 +70,10 @@ def test_front_and_residual_height_against_martin_moyce(run):
 
 
 def test_every_ppe_solve_reached_the_tolerance(run):
-    """The solver's own tolerance (``method.pressure.tol`` = 1e-8)."""
-    assert run.diagnostics["ppe_residual"].max() <= 1e-8
+    """The solver's own tolerance (``method.pressure.tol``, 1e-6 in the dam-break configs)."""
+    tol = run.config["method"]["pressure"]["tol"]
+    assert tol == 1e-6
+    assert run.diagnostics["ppe_residual"].max() <= tol
 
 
 def test_hdf5_layout_is_the_documented_contract(run):

@@ -58,8 +58,9 @@ def test_process_pool_writes_one_row_and_one_run_per_point(tiny):
 def test_config_hash_ignores_name_and_output_path_only(tiny):
     row = next(r for r in tiny.rows if r["time.cfl"] == 0.2 and r["method.ppe.gamma"] == 0.008)
     base = ["time.end=0.02", "output.frame_interval=0.01"]
+    base.append("time.cfl=0.2")  # the point's axis value (gamma 0.008 is the default)
     config = load_config(CONFIGS / "dam_break_l20.yaml", base)
-    assert config_hash(config) == row["config_hash"]  # cfl 0.2, gamma 0.008 are the defaults
+    assert config_hash(config) == row["config_hash"]
     renamed = load_config(CONFIGS / "dam_break_l20.yaml", [*base, "name=x", "output.path=y.h5"])
     assert config_hash(renamed) == row["config_hash"]
     changed = load_config(CONFIGS / "dam_break_l20.yaml", [*base, "seed=1"])

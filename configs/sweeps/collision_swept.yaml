@@ -8,11 +8,12 @@
 base: ../dam_break.yaml
 overrides:
   output.frame_interval: 0.05
+  method.pressure.tol: 1.0e-8  # as measured (the default became 1e-6 after this sweep)
 axes:
   time.cfl: [0.2, 0.5, 0.7, 1.0]
 variants:
-  swept: {method.collision.swept: true}
-  end_of_step: {method.collision.swept: false}
+  swept: {method.collision.swept: true, method.collision.passes: 1}
+  end_of_step: {method.collision.swept: false, method.collision.passes: 1}
   swept_3_passes: {method.collision.swept: true, method.collision.passes: 3}
 metrics:
   - front_rms
