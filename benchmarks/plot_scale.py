@@ -14,6 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import ROOT  # noqa: E402
@@ -25,6 +26,12 @@ def main() -> None:
     us = [1e6 / c["particle_steps_per_s"] for c in cases.values()]
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ax.loglog(n, us, "o-")
+    # a narrow log range: label the decades of n only, and a few plain cost values
+    ax.yaxis.set_major_locator(ticker.FixedLocator([1, 1.5, 2, 2.5, 3, 4, 5]))
+    ax.yaxis.set_major_formatter(ticker.ScalarFormatter())
+    ax.yaxis.set_minor_formatter(ticker.NullFormatter())
+    ax.xaxis.set_minor_formatter(ticker.NullFormatter())
+    ax.set_ylim(min(us) / 1.5, max(us) * 1.5)
     for label, x, y in zip(cases, n, us):
         ax.annotate(label, (x, y), textcoords="offset points", xytext=(4, 4))
     ax.set_xlabel("particles (all kinds)")
