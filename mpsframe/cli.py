@@ -18,10 +18,17 @@ class InputError(Exception):
     """A user error reported in one line with exit code 2."""
 
 
-def _load(args):
+def _load(args, advise: bool = False):
+    """The config of ``args``; with ``advise``, print a one-line warning on stderr for each
+    setting outside the range measured stable (``mpsframe.config.stability_advice``)."""
     from mpsframe.config import load_config
+    from mpsframe.config.stability_advice import stability_warnings
 
-    return load_config(args.config, args.set, argument="--set")
+    config = load_config(args.config, args.set, argument="--set")
+    if advise:
+        for warning in stability_warnings(config):
+            print(f"mpsframe: warning: {warning}", file=sys.stderr)
+    return config
 
 
 def _threads(value: str) -> str | int:
@@ -41,7 +48,7 @@ def cmd_run(args) -> int:
     from mpsframe.output.hdf5 import OutputExistsError
     from mpsframe.simulation import Simulation
 
-    config = _load(args)
+    config = _load(args, advise=True)
     if args.resume:
         resume = Path(args.resume)
         if not resume.is_file():
@@ -78,7 +85,7 @@ def cmd_run(args) -> int:
 def cmd_validate(args) -> int:
     from mpsframe.method import build_method
 
-    config = _load(args)
+    config = _load(args, advise=True)
     build_method(config)  # the checks across components (pair rule, intervals) as a run does
     print(f"{args.config}: valid ({config.name})")
     return EXIT_OK

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import CONFIGS
+from conftest import CONFIGS, cli
 
 from mpsframe.cli import main
 from mpsframe.config import ConfigError, load_config
@@ -134,3 +134,29 @@ def test_existing_output_is_refused_and_left_untouched(tmp_path, capsys):
     assert code == 2
     assert out.read_bytes() == b"precious"
     assert "output file exists" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "config, overrides, path, limit",
+    [
+        ("dam_break.yaml", ["time.cfl=0.5", "method.collision.swept=false"],
+         "method.collision.swept", "0.3"),
+        ("dam_break.yaml", ["time.cfl=0.7", "method.collision.passes=1"],
+         "method.collision.passes", "0.3"),
+        ("ablations/no_collision.yaml", [], "method.collision.type", "pairwise"),
+    ],
+)  # fmt: skip
+def test_settings_outside_the_measured_stable_range_are_warned_in_one_line(
+    capsys, config, overrides, path, limit
+):
+    """Accepted (exit 0) but warned before the run: one line on stderr naming the YAML path and
+    the measured limit (issue 11's bad-input rule); the shipped configs get no warning."""
+    args = [a for o in overrides for a in ("--set", o)]
+    rc, out, err = cli(capsys, "validate", CONFIGS / config, *args)
+    assert rc == 0
+    (line,) = err.strip().splitlines()
+    assert line.startswith("mpsframe: warning: ") and path in line and limit in line
+    for name in ("dam_break.yaml", "dam_break_l80.yaml", "vsp_dam_break.yaml",
+                 "avsp_obstacle.yaml", "hydrostatic.yaml"):  # fmt: skip
+        rc, out, err = cli(capsys, "validate", CONFIGS / name)
+        assert rc == 0 and err == "", name
