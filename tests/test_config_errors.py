@@ -160,3 +160,14 @@ def test_settings_outside_the_measured_stable_range_are_warned_in_one_line(
                  "avsp_obstacle.yaml", "hydrostatic.yaml"):  # fmt: skip
         rc, out, err = cli(capsys, "validate", CONFIGS / name)
         assert rc == 0 and err == "", name
+
+
+@pytest.mark.parametrize(
+    "name", sorted(str(p.relative_to(CONFIGS)) for p in CONFIGS.rglob("*.yaml")
+                   if "sweeps" not in p.parts),
+)  # fmt: skip
+def test_every_shipped_config_validates_and_builds_its_method(capsys, name):
+    """``mpsframe validate`` on each shipped config (the cross-component checks included): the
+    classic-kernel ablation failed this since per-particle smoothing became the default."""
+    rc, out, err = cli(capsys, "validate", CONFIGS / name)
+    assert rc == 0, err
