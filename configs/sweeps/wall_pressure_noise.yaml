@@ -3,7 +3,7 @@
 # of the lower two after the impact (t >= 0.2 s; the front reaches the wall at ~0.19 s), in
 # rho g H, for the default and one change of the pressure solve, the time step or the kernel
 # at a time.  The front against Martin & Moyce, the closest pair, the PPE's iterations and the
-# cost say what a quieter setting gives up.  9 points (results and discussion:
+# cost say what a quieter setting gives up.  11 points (results and discussion:
 # docs/validation.md, "Wall pressure on the dam break").  The classic kernel (re/r - 1) is not
 # normalised, so it needs one smoothing length for all (smoothing fixed; per_particle, the
 # default, refuses it when the sweep is read): on this single-size scene that is the same h.
@@ -24,6 +24,8 @@ variants:
   gamma_0.2: {method.ppe.gamma: 0.2}
   source_previous: {method.ppe.source_density: previous}
   cfl_0.1: {time.cfl: 0.1}
+  cfl_0.2: {time.cfl: 0.2}
+  cfl_1.0: {time.cfl: 1.0}
   tol_1e-10: {method.pressure.tol: 1.0e-10}
   keep_negative: {method.ppe.negative_pressure: keep}
   classic_kernel: {method.kernel.type: classic, method.smoothing.type: fixed}
