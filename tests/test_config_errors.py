@@ -144,6 +144,7 @@ def test_existing_output_is_refused_and_left_untouched(tmp_path, capsys):
         ("dam_break.yaml", ["time.cfl=0.7", "method.collision.passes=1"],
          "method.collision.passes", "0.3"),
         ("ablations/no_collision.yaml", [], "method.collision.type", "pairwise"),
+        ("ablations/classic_kernel.yaml", [], "method.kernel.type", "0.2"),
     ],
 )  # fmt: skip
 def test_settings_outside_the_measured_stable_range_are_warned_in_one_line(

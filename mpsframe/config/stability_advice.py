@@ -14,6 +14,8 @@ from typing import Any
 #: cfl above which the nearest fluid pair fell below issue 2's 0.4 l0 with a collision that
 #: tests only the end of the step, or one pass (docs/benchmarks.md: 0.054 and 0.26 l0 at 0.5)
 WEAK_COLLISION_CFL = 0.3
+#: cfl the classic kernel (re/r - 1) was measured stable at on the L/40 dam break to 1 s
+CLASSIC_KERNEL_CFL = 0.2
 
 
 def stability_warnings(config: Any) -> list[str]:
@@ -27,6 +29,12 @@ def stability_warnings(config: Any) -> list[str]:
             "stability atlas diverged (docs/ablation.md); measured stable: pairwise"
         )
         return out
+    if config.method.kernel.type == "classic" and cfl > CLASSIC_KERNEL_CFL:
+        out.append(
+            f"time.cfl = {cfl:g} with method.kernel.type = classic: the classic-kernel dam "
+            f"break diverged at cfl 0.5 (a particle at 51 m/s, t = 0.73 s; docs/validation.md); "
+            f"measured limit {CLASSIC_KERNEL_CFL:g}"
+        )
     swept = getattr(collision, "swept", None)
     passes = getattr(collision, "passes", None)
     if swept is False and cfl > WEAK_COLLISION_CFL:
