@@ -6,9 +6,9 @@ Deselected from the default suite, run by `.ci/run` on its own line: the L/40 da
 Every bound is issue 2's, set from the experiment and the physics before this code ran: the
 front against Martin & Moyce within 15 % raw and 4 % with the stated shift of 0.2 in T, zero
 wall penetrations, the nearest fluid pair above 0.4 l0, the interior pressure within 5 % of
-rho g (H - y).  Measured (docs/validation.md sections 3, 4, 7): 13.0 % and 3.7 % (tight: 4.2 %
-at L/80), 0, 0.444 l0, 1.64 %.  The 0.2 shift was chosen after the fact from the prototype's
-best-fit shifts (+0.17 to +0.23, the gate's opening; see tests/test_dam_break.py), so the
+rho g (H - y).  Measured (docs/validation.md sections 3, 4, 7, issue 11's defaults): 13.0 % and
+3.5 % (tight: 4.2 % at L/80), 0, 0.416 l0, 1.63 %.  The 0.2 shift was chosen after the fact from
+the prototype's best-fit shifts (+0.17 to +0.23, the gate's opening; see tests/test_dam_break.py), so the
 shifted bound checks the front's shape and the raw one its timing.
 """
 
@@ -58,7 +58,7 @@ def test_dam_break_l40_has_no_wall_penetration_and_no_clustering(dam_break):
     _, run = dam_break
     d = run.diagnostics
     assert d["wall_penetrations"].max() == 0
-    # measured minimum 0.444 l0 (docs/validation.md): collision holds pairs near 0.5 l0
+    # measured minimum 0.416 l0 (docs/validation.md): the swept collision holds pairs near 0.5 l0
     assert d["nearest_fluid_pair"].min() > 0.4 * L0
 
 
@@ -76,7 +76,7 @@ def test_dam_break_l40_fluid_volume_is_constant_to_round_off(dam_break):
 def test_dam_break_l40_front_against_martin_moyce(dam_break):
     _, run = dam_break
     d = run.diagnostics
-    # measured 13.0 % raw and 3.7 % shifted (docs/validation.md): the shifted bound is tight
+    # measured 13.0 % raw and 3.5 % shifted (docs/validation.md): the shifted bound is tight
     raw = front_rms(d["time"], d["front_position"], L, G)
     shifted = front_rms(d["time"], d["front_position"], L, G, shift=0.2)
     assert raw <= 0.15, raw
@@ -99,7 +99,7 @@ def test_hydrostatic_l40_interior_pressure_within_5_percent(hydrostatic):
     last = run.frame(-1)
     keep = _interior(last, L0, 0.08)
     assert keep.sum() > 100
-    # measured 1.64 % (docs/validation.md): a bias, P = 0 sits ~0.65 l0 above the surface
+    # measured 1.63 % (docs/validation.md): a bias, P = 0 sits ~0.65 l0 above the surface
     y = last["position"][keep, 1]
     err = (last["pressure"][keep] - RHO * G * (H_TANK - y)) / (RHO * G * H_TANK)
     assert np.sqrt(np.mean(err**2)) <= 0.05
