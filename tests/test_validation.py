@@ -8,8 +8,9 @@ front against Martin & Moyce within 15 % raw and 4 % with the stated shift of 0.
 wall penetrations, the nearest fluid pair above 0.4 l0, the interior pressure within 5 % of
 rho g (H - y).  Measured (docs/validation.md sections 3, 4, 7, issue 11's defaults): 13.0 % and
 3.5 % (tight: 4.2 % at L/80), 0, 0.416 l0, 1.63 %.  The 0.2 shift was chosen after the fact from
-the prototype's best-fit shifts (+0.17 to +0.23, the gate's opening; see tests/test_dam_break.py), so the
-shifted bound checks the front's shape and the raw one its timing.
+the prototype's best-fit shifts (+0.17 to +0.23, the gate's opening; see
+tests/test_dam_break.py), so the shifted bound checks the front's shape and the raw one its
+timing.
 """
 
 from __future__ import annotations
