@@ -9,10 +9,11 @@ changes only by the wall impulse, which is reported.
 
 ``swept`` (default) tests the whole step, not only its end: whether the pair comes within the
 distance along the straight paths from r^n = r* - dt u* to r*, with the normal at first
-contact.  The end-of-step
-test of MPS-Basic (``swept: false``) misses pairs that pass through each other within one step
-(they are close, but separating, at r*), which is what limited the Courant number
-(docs/benchmarks.md).
+contact.  The end-of-step test of MPS-Basic (``swept: false``) misses pairs that pass through
+each other within one step (they are close, but separating, at r*), which is what limited the
+Courant number.  ``passes`` (default 3) repeats the Jacobi pass on the velocities the previous
+one left, over the particles it hit and their neighbours: one pass pushes a particle out of
+one contact into another.  Both measured in docs/benchmarks.md.
 """
 
 from __future__ import annotations
