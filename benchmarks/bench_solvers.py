@@ -45,12 +45,13 @@ LAG = 10  # steps between the AMG hierarchy's system and the solved one
 
 #: (label, registered solver, params, how the timed call is made)
 SOLVERS = [
-    ("cg, deflation 4.5 l0", "cg", {"tol": TOL, "deflation_cell": 4.5}, "plain"),
-    ("cg, deflation 6 l0 (default)", "cg", {"tol": TOL, "deflation_cell": 6.0}, "plain"),
+    ("cg, deflation 4.5 l0 (default)", "cg", {"tol": TOL, "deflation_cell": 4.5}, "plain"),
+    ("cg, deflation 5 l0", "cg", {"tol": TOL, "deflation_cell": 5.0}, "plain"),
+    ("cg, deflation 6 l0", "cg", {"tol": TOL, "deflation_cell": 6.0}, "plain"),
     ("cg, deflation 8 l0", "cg", {"tol": TOL, "deflation_cell": 8.0}, "plain"),
     ("cg, deflation 10 l0", "cg", {"tol": TOL, "deflation_cell": 10.0}, "plain"),
-    ("cg, deflation 6 l0, cold start (x0 = 0)", "cg", {"tol": TOL, "warm_start": False}, "plain"),
-    ("cg, deflation 6 l0, tol 1e-6", "cg", {"tol": 1e-6}, "plain"),
+    ("cg, deflation 4.5 l0, cold start (x0 = 0)", "cg", {"tol": TOL, "warm_start": False}, "plain"),
+    ("cg, deflation 4.5 l0, tol 1e-6", "cg", {"tol": 1e-6}, "plain"),
     ("cg, Jacobi only (deflation: false)", "cg", {"tol": TOL, "deflation": False}, "plain"),
     ("bicgstab (scipy, Jacobi)", "bicgstab", {"tol": TOL}, "plain"),
     ("amg, fresh hierarchy", "amg", {"tol": TOL}, "plain"),
@@ -59,7 +60,7 @@ SOLVERS = [
 ]
 
 RUNS = [
-    ("default (cg + deflation 6 l0)", CONFIG),
+    ("default (cg + deflation 4.5 l0)", CONFIG),
     ("solver_cg_jacobi", ROOT / "configs" / "ablations" / "solver_cg_jacobi.yaml"),
     ("solver_bicgstab", ROOT / "configs" / "ablations" / "solver_bicgstab.yaml"),
     ("solver_amg", ROOT / "configs" / "ablations" / "solver_amg.yaml"),
@@ -168,7 +169,7 @@ def setup_costs(snap, context, repeats) -> dict:
     p, q = np.random.default_rng(0).standard_normal(n), np.empty(n)
     matvec_dot(s.indptr, s.indices, s.data, p, q)
     out = {"spmv_ms": _best(lambda: matvec_dot(s.indptr, s.indices, s.data, p, q), 20)[0]}
-    for cell in (4.5, 6.0, 8.0, 10.0):
+    for cell in (4.5, 5.0, 6.0, 8.0, 10.0):
         out[f"deflation {cell:g} l0"] = _deflation_costs(s, cell * context.l0, q, repeats)
     t_amg, ml = _best(
         lambda: pyamg.smoothed_aggregation_solver(s.to_scipy(), symmetry="symmetric"), repeats

@@ -80,7 +80,10 @@ class CGParams(IterativeParams):
         description="deflate the smooth modes with a geometric coarse space (fewer iterations)",
     )
     deflation_cell: float = Field(
-        6.0, ge=1.0, description="side of the deflation aggregates, in units of l0"
+        4.5,
+        ge=1.0,
+        description="side of the deflation aggregates, in units of l0 (4.5: fewest "
+        "milliseconds on the captured L/40 and L/160 systems, docs/benchmarks.md)",
     )
 
 
