@@ -61,9 +61,12 @@ class Child:
 
     def read(self) -> None:
         for line in self.proc.stdout:
-            if line.startswith("flushed "):
-                _, frames, rows = line.split()
-                self.flushes.append((time.monotonic() - self.start, int(frames), int(rows)))
+            # a kill during the print leaves a partial last line: it proves nothing, skip it
+            # (the flush it reported may count as not reported, which only weakens the check)
+            fields = line.split()
+            if line.endswith("\n") and len(fields) == 3 and fields[0] == "flushed":
+                frames, rows = int(fields[1]), int(fields[2])
+                self.flushes.append((time.monotonic() - self.start, frames, rows))
 
 
 def _start(out: Path, *extra: str, config: Path = CONFIGS / "dam_break_l20.yaml"):
