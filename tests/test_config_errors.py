@@ -172,3 +172,14 @@ def test_every_shipped_config_validates_and_builds_its_method(capsys, name):
     classic-kernel ablation failed this since per-particle smoothing became the default."""
     rc, out, err = cli(capsys, "validate", CONFIGS / name)
     assert rc == 0, err
+
+
+def test_an_override_mapping_naming_another_type_replaces_the_component():
+    """``--set 'method.collision={type: none}'`` starts the new component from its own defaults
+    (as ``method.collision.type=none`` does), where merging kept the old type's params and
+    failed on them; a mapping without a new type still merges into the old params."""
+    config = load_config(CONFIGS / "dam_break.yaml", ["method.collision={type: none}"])
+    assert config.method.collision.type == "none"
+    config = load_config(CONFIGS / "dam_break.yaml", {"method.collision": {"passes": 1}})
+    assert config.method.collision.type == "pairwise" and config.method.collision.passes == 1
+    assert config.method.collision.swept is True  # kept from dam_break.yaml

@@ -143,7 +143,9 @@ def apply_override(data: dict[str, Any], parts: list[str], value: Any) -> None:
     if isinstance(node, list):
         node[_index(parts, len(parts) - 1, len(node))] = value
     elif isinstance(value, dict) and isinstance(node.get(last), dict):
-        node[last] = deep_merge(node[last], value)
+        # merged as ``extends`` merges a section: a mapping naming another component type
+        # replaces the old one (its params would not fit), any other mapping merges
+        node[last] = deep_merge({last: node[last]}, {last: value})[last]
     elif last == "type" and node.get("type") not in (None, value):
         # a new component type starts from its own defaults, not the old type's params
         node.clear()
