@@ -11,10 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from mpsframe.state import Kind, ParticleState
+from mpsframe.operators import FLUID
+from mpsframe.state import ParticleState
 from mpsframe.timestep import max_fluid_speed
-
-_FLUID = np.int8(Kind.FLUID)
 
 
 class Diverged(RuntimeError):
@@ -87,7 +86,7 @@ def _scan(pos, vel, p, kind, n, x0, x1, y0, y1):
     for i in range(n):
         finite_motion &= np.isfinite(pos[i, 0] + pos[i, 1] + vel[i, 0] + vel[i, 1])
         finite_p &= np.isfinite(p[i])
-        if kind[i] != _FLUID:
+        if kind[i] != FLUID:
             continue
         speed2 = max(speed2, vel[i, 0] * vel[i, 0] + vel[i, 1] * vel[i, 1])
         if pos[i, 0] < x0 or pos[i, 0] > x1 or pos[i, 1] < y0 or pos[i, 1] > y1:

@@ -7,30 +7,30 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from mpsframe.state import Kind
+from mpsframe.operators import FLUID
 
 
 @njit(cache=True)
-def _max_speed(vel, kind, n, fluid):
+def _max_speed(vel, kind, n):
     best = 0.0
     for i in range(n):
-        if kind[i] == fluid:
+        if kind[i] == FLUID:
             best = max(best, vel[i, 0] * vel[i, 0] + vel[i, 1] * vel[i, 1])
     return np.sqrt(best)
 
 
 @njit(cache=True)
-def _min_fluid_diameter(diam, kind, n, fluid):
+def _min_fluid_diameter(diam, kind, n):
     best = np.inf
     for i in range(n):
-        if kind[i] == fluid:
+        if kind[i] == FLUID:
             best = min(best, diam[i])
     return best
 
 
 def max_fluid_speed(state) -> float:
     """max |u| over the fluid particles (0 without fluid)."""
-    return float(_max_speed(state.velocity, state.kind, state.n, np.int8(Kind.FLUID)))
+    return float(_max_speed(state.velocity, state.kind, state.n))
 
 
 @dataclass(frozen=True)
@@ -45,7 +45,7 @@ class TimeStepLimits:
 def stable_dt(state, limits: TimeStepLimits, nu: float, solid_speed: float = 0.0) -> float:
     """min(dt_max, cfl l_min / max|u|, viscous_number l_min^2 / nu); |u| is the fastest fluid
     particle or moving body (``solid_speed``)."""
-    l_min = float(_min_fluid_diameter(state.diameter, state.kind, state.n, np.int8(Kind.FLUID)))
+    l_min = float(_min_fluid_diameter(state.diameter, state.kind, state.n))
     dt = limits.dt_max
     speed = max(max_fluid_speed(state), solid_speed)
     if speed > 0:

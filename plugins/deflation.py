@@ -32,9 +32,8 @@ from numba import njit, prange
 def aggregate_of(coords, side):
     """Aggregates of the unknowns (square cells of ``side``), numbered compactly row by row of
     cells, or column by column if that is shorter (so that the coarse matrix has a narrow
-    band): (aggregate of each unknown, number
-    of aggregates, cell column and row of each unknown, aggregate of each cell or -1, cells
-    per row)."""
+    band): (aggregate of each unknown, number of aggregates, cell column and row of each
+    unknown, aggregate of each cell or -1, cells per row)."""
     n = coords.shape[0]
     x0 = coords[:, 0].min()
     y0 = coords[:, 1].min()
