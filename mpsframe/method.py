@@ -59,6 +59,8 @@ class Method:
     #: can hold (m)
     largest_support: float
     gamma: float
+    #: alpha (1/Pa) of the compressible continuity in the PPE (0: incompressible)
+    compressibility: float
     source_density: str
     clamp_negative_pressure: bool
     skin: float
@@ -267,6 +269,9 @@ def build_method(config, registry: Registry | None = None) -> Method:
         constants=constants,
         largest_support=largest_support,
         gamma=m.ppe.gamma,
+        compressibility=(
+            0.0 if m.ppe.sound_speed is None else 1.0 / (config.fluid.rho * m.ppe.sound_speed**2)
+        ),
         source_density=m.ppe.source_density,
         clamp_negative_pressure=m.ppe.negative_pressure == "clamp",
         skin=m.neighbours.skin * ctx.l0,

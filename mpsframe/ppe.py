@@ -3,7 +3,11 @@
 Eq. 13:  lap P_i = (1 - gamma) rho/dt div(u*)_i + gamma rho/dt^2 (n0 - n_i)/n0,
 with the Laplacian of the LaplacianModel (eq. 11) plus the free-surface treatment's term
 a_i (P_free - P_i) (``SurfaceFlags.diagonal``; NSD: conceptual particles at P_free = 0); n0 is
-each particle's reference number density.  A pair
+each particle's reference number density.  With a compressibility alpha the left side
+gains -rho alpha/dt^2 (P_i - P_i^n): the velocity part is then the compressible continuity
+div u = -alpha DP/Dt, and since the PND part gets the same memory, the fluid at rest keeps
+n = n0 (no compression bias, unlike Koshizuka's form -rho alpha/dt^2 P_i without P^n, where
+the rest density is n0 (1 + alpha P)).  A pair
 uses its smoothing length h_ij and the constants at h_ij (see ``operators``).  Each row is
 multiplied by -V_i, which makes the matrix symmetric positive definite for any mix of volumes
 and sizes (entries -C(h_ij) w(r, h_ij) V_i V_j), so CG and AMG apply.  Unknowns are the
@@ -80,6 +84,8 @@ def _fill_rows(
     gamma,
     rho,
     dt,
+    compressibility,
+    pressure,
     row_ptr,
     cols,
     data,
@@ -116,12 +122,15 @@ def _fill_rows(
                 data[p] = -a * vol[i]
                 p += 1
         diag += surface_diagonal[i]  # the free-surface treatment's a_i (P_free - P_i)
+        stiffness = rho * compressibility / (dt * dt)  # 0 when incompressible
+        diag += stiffness
         cols[row_ptr[k]] = k
         data[row_ptr[k]] = vol[i] * diag
         divergence[i] = div
         source = (1.0 - gamma) * rho / dt * div + gamma * rho / (dt * dt) * (
             n0[i] - source_density[i]
         ) / n0[i]
+        source -= stiffness * pressure[i]
         rhs[k] = -vol[i] * source
 
 
@@ -137,11 +146,13 @@ def assemble_ppe(
     rho: float,
     dt: float,
     divergence_out: np.ndarray,
+    compressibility: float = 0.0,
 ) -> PPESystem:
     """Build the symmetric PPE of the current (predicted) state; ``constants`` are the
     :class:`~mpsframe.normalisation.OperatorConstants`, ``n0`` the reference densities; the
     pair values are those the number density stored at these positions
-    (``neighbours.values``)."""
+    (``neighbours.values``); ``compressibility`` alpha (1/Pa) uses ``state.pressure`` as
+    P^n."""
     n = state.n
     kind = state.kind[:n]
     solved = (kind != DUMMY) & ~flags.dirichlet[:n]
@@ -161,8 +172,8 @@ def assemble_ppe(
         state.position, state.velocity, state.volume, state.kind, particle_of, unknown_of,
         nb.indptr, nb.indices, pv.r, pv.w, pv.h,
         laplacian.pair_weight, c.c_lap, c.p_lap, gradient.geometry, c.c_grad, c.p_grad,
-        c.h_ref, flags.diagonal, flags.source_density, n0, gamma, rho, dt, row_ptr, cols, data,
-        rhs, divergence_out,
+        c.h_ref, flags.diagonal, flags.source_density, n0, gamma, rho, dt, compressibility,
+        state.pressure, row_ptr, cols, data, rhs, divergence_out,
     )  # fmt: skip
     coordinates = state.position[particle_of]
     return PPESystem(row_ptr, cols, data, rhs, unknown_of, particle_of, coordinates)

@@ -350,6 +350,7 @@ class Simulation:
             self.settings.rho,
             dt,
             w.divergence,
+            m.compressibility,
         )
 
     def _solve_pressure(self, system) -> PressureSolve:

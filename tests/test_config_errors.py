@@ -145,6 +145,7 @@ def test_existing_output_is_refused_and_left_untouched(tmp_path, capsys):
          "method.collision.passes", "0.3"),
         ("ablations/no_collision.yaml", [], "method.collision.type", "pairwise"),
         ("ablations/classic_kernel.yaml", [], "method.kernel.type", "0.2"),
+        ("hydrostatic.yaml", ["method.ppe.sound_speed=5"], "method.ppe.sound_speed", "8.85"),
     ],
 )  # fmt: skip
 def test_settings_outside_the_measured_stable_range_are_warned_in_one_line(

@@ -87,6 +87,14 @@ class PPESection(Section):
     negative_pressure: Literal["clamp", "keep"] = Field(
         "clamp", description="clamp: P < 0 -> 0 after the solve"
     )
+    sound_speed: float | None = Field(
+        None,
+        gt=0,
+        description="c (m/s) of an artificial compressibility alpha = 1/(rho c^2): eq. 13's "
+        "left side gains -rho alpha/dt^2 (P - P^n), the compressible continuity "
+        "div u = -alpha DP/Dt, with no compression at rest; null: incompressible, eq. 13",
+    )
+
 
 
 class NeighbourSection(Section):

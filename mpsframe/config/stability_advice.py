@@ -16,11 +16,14 @@ from typing import Any
 WEAK_COLLISION_CFL = 0.3
 #: cfl the classic kernel (re/r - 1) was measured stable at on the L/40 dam break to 1 s
 CLASSIC_KERNEL_CFL = 0.2
+#: artificial sound speed, in sqrt(g H) of the deepest fluid block, below which the still tank
+#: did not stay still (docs/validation.md: 5.6 sqrt(gH) reached 0.34 m/s, 11 sqrt(gH) 0.049)
+SOUND_SPEED_FROUDE = 10.0
 
 
 def stability_warnings(config: Any) -> list[str]:
     """One line per setting outside the measured stable range (empty when all are inside)."""
-    out: list[str] = []
+    out = _sound_speed_warnings(config)
     collision = config.method.collision
     cfl = config.time.cfl
     if collision.type == "none":
@@ -51,3 +54,18 @@ def stability_warnings(config: Any) -> list[str]:
             f"{WEAK_COLLISION_CFL:g} below 3 passes"
         )
     return out
+
+
+def _sound_speed_warnings(config: Any) -> list[str]:
+    c = config.method.ppe.sound_speed
+    if c is None:
+        return []
+    depth = max(block.y[1] - block.y[0] for block in config.scene.fluid)
+    limit = SOUND_SPEED_FROUDE * (config.fluid.g * depth) ** 0.5
+    if c >= limit:
+        return []
+    return [
+        f"method.ppe.sound_speed = {c:g} is below {SOUND_SPEED_FROUDE:g} sqrt(g H) = "
+        f"{limit:.3g} m/s (H = {depth:g} m, the deepest fluid block): a still tank at 5.6 "
+        f"sqrt(g H) did not stay still (docs/validation.md); measured stable: >= {limit:.3g}"
+    ]
