@@ -1,9 +1,10 @@
 # Wall-pressure noise on the L/40 dam break (issue 14, a first measurement), to 0.6 s: three
 # transducers on the right wall (3, 16 and 32 mm above the floor) and the step-to-step noise
 # of the lower two after the impact (t >= 0.2 s; the front reaches the wall at ~0.19 s), in
-# rho g H, for the default and one change of the pressure solve, the time step or the kernel
-# at a time.  The front against Martin & Moyce, the closest pair, the PPE's iterations and the
-# cost say what a quieter setting gives up.  11 points (results and discussion:
+# rho g H, for the default and one change of the pressure solve (an artificial sound speed
+# among them), the time step or the kernel at a time.  The front against Martin & Moyce, the
+# closest pair, the PPE's iterations and the cost say what a quieter setting gives up.
+# 13 points (results and discussion:
 # docs/validation.md, "Wall pressure on the dam break").  The classic kernel (re/r - 1) is not
 # normalised, so it needs one smoothing length for all (smoothing fixed; per_particle, the
 # default, refuses it when the sweep is read): on this single-size scene that is the same h.
@@ -29,6 +30,8 @@ variants:
   tol_1e-10: {method.pressure.tol: 1.0e-10}
   keep_negative: {method.ppe.negative_pressure: keep}
   classic_kernel: {method.kernel.type: classic, method.smoothing.type: fixed}
+  sound_speed_12.5: {method.ppe.sound_speed: 12.5}  # 10 sqrt(gH)
+  sound_speed_5: {method.ppe.sound_speed: 5.0}  # 4 sqrt(gH): below the still tank's limit
 metrics:
   - {type: pressure_noise, probe: P1, start: 0.2, column: "pressure_noise[P1]"}
   - {type: pressure_noise, probe: P2, start: 0.2, column: "pressure_noise[P2]"}
