@@ -19,9 +19,13 @@ P_free + (P_i - P_free)(1 - s/theta_i);
 summed over the missing neighbourhood (whose first moment is -m_i, and whose gradient second
 moment is I minus the real one, by the lattice rule's normalisation) this gives the Laplacian
 weight C_lap(h_i) |m_i| / theta_i and the gradient term below.  Where that weight would be
-smaller than the zero-pressure one (corners, drops: no half plane) the zero form is kept.  On a
-still lattice the pressure rho g (H - y) is then an exact discrete equilibrium, with P = 0 on
-the surface y = H rather than about 0.65 l0 above it (docs/validation.md, "Still water").
+smaller than the zero-pressure one (corners, drops: no half plane) the zero form is kept.
+Wall and body particles beyond a fluid particle's surface (a tank's dry walls above the water)
+count as air: they leave its depth and normal (three passes, each from the surface found
+before) and stand in its gradient at the air's extrapolated pressure, not their own.  On a
+still lattice the pressure rho g (H - y) is then an exact discrete equilibrium, corners beside
+the walls included, with P = 0 on the surface y = H rather than about 0.65 l0 above it
+(docs/validation.md, "Still water").
 
 Classic detection (Koshizuka): a particle with n < beta n0 is a surface particle with P = 0.
 """
@@ -46,6 +50,13 @@ from mpsframe.operators import (
 
 #: pressure of the conceptual particles and of detected surface particles (gauge)
 P_FREE = 0.0
+#: passes of the dry-wall correction of the surface's depth and normal (the still tank's corner
+#: particle: depth 0.98 l0 before, then 0.5 l0, the straight edge's, from the third pass on)
+DRY_WALL_PASSES = 3
+#: a wall particle farther than theta - this share of the particle's diameter along the normal
+#: is dry: the lattice's rows straddle the surface by half a diameter, and the margin keeps the
+#: first, tilted, normal from missing the dry particles just above the water
+DRY_MARGIN = 0.25
 
 
 @njit(cache=True, parallel=True)
@@ -122,24 +133,75 @@ def _extrapolated(
         c = pair_constant(c_lap, h_ref, h[i], p_lap)
         t = max(np.interp(d / n0[i], fraction, depth) * h[i], 0.5 * diam[i])
         if m * d > 0.0 and m > d * t:
-            diagonal[i] = c * m / t
-            theta[i] = t
-            normal[i, 0] = -mx / m
-            normal[i, 1] = -my / m
-        else:
-            diagonal[i] = c * d
+            nx = -mx / m
+            ny = -my / m
+            if kind[i] == FLUID:  # wall particles above the surface count as air
+                for _ in range(DRY_WALL_PASSES):
+                    nx, ny, t = _without_dry_walls(
+                        i, d, mx, my, nx, ny, t, pos, vol, kind, indptr, indices, pair_w, n0,
+                        h, diam, fraction, depth,
+                    )  # fmt: skip
+            a = -(mx * nx + my * ny)  # the conceptual region's moment along the normal
+            if a > d * t:
+                diagonal[i] = c * a / t
+                theta[i] = t
+                normal[i, 0] = nx
+                normal[i, 1] = ny
+                continue
+        diagonal[i] = c * d
+
+
+@njit(cache=True)
+def _dry(kind_j, s, theta, diameter):
+    """A wall or body particle at distance ``s`` along a fluid particle's outward normal lies
+    in the air beyond its surface (``theta`` away)."""
+    return kind_j != FLUID and s > theta - DRY_MARGIN * diameter
+
+
+@njit(cache=True)
+def _without_dry_walls(
+    i, d, mx, my, nx, ny, t, pos, vol, kind, indptr, indices, pair_w, n0, h, diam, fraction,
+    depth,
+):  # fmt: skip
+    """(normal, theta) of fluid particle i with the wall and body particles that lie beyond
+    its free surface (``_dry``: the dry walls above the water) taken as missing: they fill
+    part of the air in i's support, which would make the surface look farther away and tilt
+    its normal (the still tank's corners).  One correction, from the estimate before
+    (``DRY_WALL_PASSES`` of them: each surface found nearer marks more)."""
+    dry = 0.0
+    dx_sum = 0.0
+    dy_sum = 0.0
+    for k in range(indptr[i], indptr[i + 1]):
+        j = indices[k]
+        dx = pos[j, 0] - pos[i, 0]
+        dy = pos[j, 1] - pos[i, 1]
+        if _dry(kind[j], dx * nx + dy * ny, t, diam[i]):
+            a = pair_w[k] * vol[j]
+            dry += a
+            dx_sum += a * dx
+            dy_sum += a * dy
+    if dry <= 0.0:
+        return nx, ny, t
+    fx = mx - dx_sum
+    fy = my - dy_sum
+    f = np.sqrt(fx * fx + fy * fy)
+    if f <= 0.0:
+        return nx, ny, t
+    t_dry = max(np.interp((d + dry) / n0[i], fraction, depth) * h[i], 0.5 * diam[i])
+    return -fx / f, -fy / f, t_dry
 
 
 @njit(cache=True, parallel=True)
 def _mirror_gradient(
-    pos, p, vol, kind, rows, indptr, indices, pair_r, pair_w, pair_h, value, geometry,
+    pos, p, vol, diam, kind, rows, indptr, indices, pair_r, pair_w, pair_h, value, geometry,
     needs_minimum, c_grad, h_ref, p_grad, deficit, theta, normal, grad, grad_surface,
 ):  # fmt: skip
     """The conceptual particles' part of grad P_i for topped-up fluid particles: at P_free,
     the mirror image of the real neighbours' first moment, -value(P_i, P_free) sum_j g_ij r_ij;
     where ``theta[i] > 0``, at the extrapolated pressures (module docstring), plus
     b (P_i - P_free) (-m - (n - S n) / theta) with S = sum_j g_ij r_ij r_ij^T and b the
-    gradient model's slope in its neighbour's value."""
+    gradient model's slope in its neighbour's value; a dry wall neighbour's term is taken at
+    the air's extrapolated pressure there instead of its own."""
     for q in prange(rows.shape[0]):
         i = rows[q]
         grad_surface[i, 0] = 0.0
@@ -149,11 +211,15 @@ def _mirror_gradient(
         ref = neighbourhood_minimum(p, pair_r, indptr, indices, i) if needs_minimum else p[i]
         t = theta[i]
         second = t > 0.0  # the second moment only for the extrapolated form (same per row)
+        nx = normal[i, 0] if second else 0.0
+        ny = normal[i, 1] if second else 0.0
         mx = 0.0
         my = 0.0
         sxx = 0.0
         sxy = 0.0
         syy = 0.0
+        dry_x = 0.0
+        dry_y = 0.0
         for k in range(indptr[i], indptr[i + 1]):
             listed, g = gradient_weight(k, pair_r, pair_w, pair_h, indices, vol, geometry,
                                         c_grad, h_ref, p_grad)  # fmt: skip
@@ -167,12 +233,17 @@ def _mirror_gradient(
                     sxx += g * dx * dx
                     sxy += g * dx * dy
                     syy += g * dy * dy
+                    s = dx * nx + dy * ny
+                    if _dry(kind[j], s, t, diam[i]):
+                        # a wall particle above the free surface: the air's pressure there
+                        p_air = P_FREE + (p[i] - P_FREE) * (1.0 - s / t)
+                        e = value(p[i], p_air, ref) - value(p[i], p[j], ref)
+                        dry_x += e * g * dx
+                        dry_y += e * g * dy
         v = value(p[i], P_FREE, ref)
-        gx = -v * mx
-        gy = -v * my
+        gx = -v * mx + dry_x
+        gy = -v * my + dry_y
         if second:
-            nx = normal[i, 0]
-            ny = normal[i, 1]
             b = (value(p[i], P_FREE + 1.0, ref) - v) * (p[i] - P_FREE)
             gx += b * (-mx - (nx - sxx * nx - sxy * ny) / t)
             gy += b * (-my - (ny - sxy * nx - syy * ny) / t)
@@ -261,8 +332,8 @@ class ConceptualParticles(SurfaceTreatment):
         nb, pv, c, s = neighbours, neighbours.values, constants, state
         self._ensure(s.n)
         _mirror_gradient(
-            s.position, s.pressure, s.volume, s.kind, nb.fluid_rows, nb.indptr, nb.indices,
-            pv.r, pv.w, pv.h, gradient.value, gradient.geometry, gradient.needs_minimum,
+            s.position, s.pressure, s.volume, s.diameter, s.kind, nb.fluid_rows, nb.indptr,
+            nb.indices, pv.r, pv.w, pv.h, gradient.value, gradient.geometry, gradient.needs_minimum,
             c.c_grad, c.h_ref, c.p_grad, flags.deficit, self._theta, self._normal, grad,
             grad_surface,
         )  # fmt: skip

@@ -152,3 +152,19 @@ def tiny(tmp_path_factory):
     out = tmp / "pool"
     rows = mpsframe.sweep(path, out, jobs=2)
     return SimpleNamespace(path=path, out=out, rows=rows, tmp=tmp)
+
+
+def surface_offset(run, window: float = 0.5) -> float:
+    """Median, over the frames of the run's last ``window`` seconds, of how far the highest
+    fluid particle sits above its initial height (m).  One frame's highest particle is one
+    particle's excursion: the still tank's jumps by 0.1 l0 from frame to frame (L/20: 0.07 to
+    0.17 l0 over the last 0.5 s), so a single final frame passes or fails by chance."""
+    first = run.frame(0)
+    top0 = first["position"][first.mask("fluid"), 1].max()
+    end = run.frame(-1).time
+    offsets = [
+        frame["position"][frame.mask("fluid"), 1].max() - top0
+        for frame in run
+        if frame.time >= end - window - 1e-9
+    ]
+    return float(np.median(offsets))

@@ -97,6 +97,39 @@ def test_extrapolated_conceptual_pressure_makes_the_still_lattice_an_equilibrium
         assert abs(lap) < 1e-9
 
 
+def test_extrapolation_beside_a_wall_takes_the_dry_wall_above_the_water_as_air():
+    """The side walls rise above the water, and their dry particles fill part of the air in
+    the support of the fluid next to them.  Counted as air (the surface's depth and normal,
+    and the air's pressure in their place in the gradient), the still lattice's hydrostatic
+    field is exact in the corner too: grad P = -rho g to 1e-9 in the top three rows of the
+    five columns beside the wall (without the correction the top row had -0.744, -0.887 and
+    -0.985 rho g in the first three columns, its depth 0.98 l0 instead of 0.5)."""
+    l0, depth = 0.004, 0.08
+    sim, s, flags = _initial(EXTRAPOLATED, l0)
+    n, m, nb = s.n, sim.method, sim.neighbours
+    rho, g = sim.settings.rho, sim.settings.g
+    x, y = s.position[:n, 0], s.position[:n, 1]
+    s.pressure[:n] = np.maximum(rho * g * (depth - y), 0.0)
+    pv, c, w = nb.values, m.constants, sim.work
+    w.ensure(s.capacity)
+    pressure_gradient(
+        s.position, s.pressure, s.volume, s.kind, nb.fluid_rows, nb.indptr, nb.indices, pv.r,
+        pv.w, pv.h, m.gradient.value, m.gradient.geometry, m.gradient.needs_minimum, c.c_grad,
+        c.h_ref, c.p_grad, w.grad, w.grad_solid,
+    )  # fmt: skip
+    m.surface.add_gradient(s, nb, m.gradient, c, flags, w.grad, w.grad_surface)
+    fluid = s.kind[:n] == Kind.FLUID
+    top, left = y[fluid].max(), x[fluid].min()
+    grad = w.grad[:n] / (rho * g)
+    theta = m.surface.depth[:n]
+    for row in range(3):
+        for column in range(5):
+            i = np.flatnonzero(fluid & np.isclose(y, top - row * l0)
+                               & np.isclose(x, left + column * l0))[0]  # fmt: skip
+            assert abs(grad[i, 1] + 1.0) < 1e-9 and abs(grad[i, 0]) < 1e-9, (row, column)
+            assert abs(theta[i] - (row + 0.5) * l0) < 1e-9 * l0, (row, column)
+
+
 def test_conceptual_particles_at_zero_pressure_bias_the_still_water():
     """Where the still tank's bias comes from (docs/validation.md, "Still water"): with the
     conceptual particles at P = 0 the hydrostatic field is not an equilibrium of the top

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import CONFIGS
+from conftest import CONFIGS, surface_offset
 
 import mpsframe
 from mpsframe.reference import front_rms
@@ -100,16 +100,15 @@ def test_hydrostatic_l40_pressure_within_1_percent_and_surface_level(hydrostatic
     last = run.frame(-1)
     keep = _interior(last, L0, 0.08)
     assert keep.sum() > 100
-    # issue 14's 1 %: measured 0.47 % with the config's extrapolated conceptual pressure
+    # issue 14's 1 %: measured 0.43 % with the config's extrapolated conceptual pressure
     # (1.68 % with P = 0 conceptual particles: P = 0 sits ~0.65 l0 above the surface)
     y = last["position"][keep, 1]
     err = (last["pressure"][keep] - RHO * G * (H_TANK - y)) / (RHO * G * H_TANK)
     assert np.sqrt(np.mean(err**2)) <= 0.01
-    # issue 14: the surface within 0.1 l0 of the initial one after 1 s (measured +0.065 l0)
-    first = run.frame(0)
-    top0 = first["position"][first.mask("fluid"), 1].max()
-    top1 = last["position"][last.mask("fluid"), 1].max()
-    assert abs(top1 - top0) <= 0.1 * L0
+    # issue 14: the surface within 0.1 l0 of the initial one after 1 s: the highest
+    # particle's median offset over the last 0.5 s, measured +0.004 l0 (+0.039 before the
+    # dry-wall correction of the surface)
+    assert abs(surface_offset(run)) <= 0.1 * L0
 
 
 @pytest.fixture(scope="module")
