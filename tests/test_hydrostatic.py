@@ -38,7 +38,7 @@ def _interior(frame, h):
 
 
 def test_interior_pressure_is_hydrostatic_within_1_percent(run):
-    """Issue 14's goal; measured 0.48 % at L/20 (3.6 % with conceptual particles at P = 0,
+    """Issue 14's goal; measured 0.42 % at L/20 (3.6 % with conceptual particles at P = 0,
     a bias of the surface)."""
     last = run.frame(-1)
     keep, _ = _interior(last, 2.1 * L0)
@@ -49,10 +49,10 @@ def test_interior_pressure_is_hydrostatic_within_1_percent(run):
 
 def test_water_stays_still_and_level(run):
     """The surface drifts by at most 0.1 l0 in 1 s (issue 14): the highest particle's median
-    offset over the last 0.5 s (``surface_offset``), measured +0.055 l0 (+0.119 before the
+    offset over the last 0.5 s (``surface_offset``), measured +0.041 l0 (+0.119 before the
     dry-wall correction of the surface, though its final frame alone gave +0.070).  The speed
     bound is a regression guard: issue 14's goal is max |u| / sqrt(gH) <= 2 %, not reached;
-    measured 4.7 % at L/20 (9.2 % before the dry-wall correction, which took the corner
+    measured 4.1 % at L/20 (9.2 % before the dry-wall correction, which took the corner
     particles' kick out), growing along the walls from t = 0.1 s (docs/validation.md
     section 3); the bound is 6 %."""
     d = run.diagnostics

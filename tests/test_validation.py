@@ -100,13 +100,13 @@ def test_hydrostatic_l40_pressure_within_1_percent_and_surface_level(hydrostatic
     last = run.frame(-1)
     keep = _interior(last, L0, 0.08)
     assert keep.sum() > 100
-    # issue 14's 1 %: measured 0.43 % with the config's extrapolated conceptual pressure
+    # issue 14's 1 %: measured 0.57 % with the config's extrapolated conceptual pressure
     # (1.68 % with P = 0 conceptual particles: P = 0 sits ~0.65 l0 above the surface)
     y = last["position"][keep, 1]
     err = (last["pressure"][keep] - RHO * G * (H_TANK - y)) / (RHO * G * H_TANK)
     assert np.sqrt(np.mean(err**2)) <= 0.01
     # issue 14: the surface within 0.1 l0 of the initial one after 1 s: the highest
-    # particle's median offset over the last 0.5 s, measured +0.004 l0 (+0.039 before the
+    # particle's median offset over the last 0.5 s, measured +0.025 l0 (+0.039 before the
     # dry-wall correction of the surface)
     assert abs(surface_offset(run)) <= 0.1 * L0
 
