@@ -14,7 +14,8 @@ from typing import Any
 #: cfl above which the nearest fluid pair fell below issue 2's 0.4 l0 with a collision that
 #: tests only the end of the step, or one pass (docs/benchmarks.md: 0.054 and 0.26 l0 at 0.5)
 WEAK_COLLISION_CFL = 0.3
-#: cfl the classic kernel (re/r - 1) was measured stable at on the L/40 dam break to 1 s
+#: cfl the classic kernel (re/r - 1) was measured stable at on the L/40 dam break to 1 s (at
+#: 0.5 it diverged once and completed once: docs/validation.md section 5)
 CLASSIC_KERNEL_CFL = 0.2
 #: artificial sound speed, in sqrt(g H) of the deepest fluid block, below which the still tank
 #: did not stay still (docs/validation.md: 5.6 sqrt(gH) reached 0.34 m/s, 11 sqrt(gH) 0.049)
@@ -35,8 +36,9 @@ def stability_warnings(config: Any) -> list[str]:
     if config.method.kernel.type == "classic" and cfl > CLASSIC_KERNEL_CFL:
         out.append(
             f"time.cfl = {cfl:g} with method.kernel.type = classic: the classic-kernel dam "
-            f"break diverged at cfl 0.5 (a particle at 51 m/s, t = 0.73 s; docs/validation.md); "
-            f"measured limit {CLASSIC_KERNEL_CFL:g}"
+            f"break diverged at cfl 0.5 at commit 0a7b82c (a particle at 51 m/s, t = 0.73 s) "
+            f"and completed at 0ae5e1d (docs/validation.md); measured stable: "
+            f"{CLASSIC_KERNEL_CFL:g}"
         )
     swept = getattr(collision, "swept", None)
     passes = getattr(collision, "passes", None)
