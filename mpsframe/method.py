@@ -61,6 +61,8 @@ class Method:
     gamma: float
     #: alpha (1/Pa) of the compressible continuity in the PPE (0: incompressible)
     compressibility: float
+    #: the dummies enter the PPE's Laplacian at the hydrostatic extrapolation (else: left out)
+    hydrostatic_wall: bool
     source_density: str
     clamp_negative_pressure: bool
     skin: float
@@ -272,6 +274,7 @@ def build_method(config, registry: Registry | None = None) -> Method:
         compressibility=(
             0.0 if m.ppe.sound_speed is None else 1.0 / (config.fluid.rho * m.ppe.sound_speed**2)
         ),
+        hydrostatic_wall=m.ppe.wall_condition == "hydrostatic",
         source_density=m.ppe.source_density,
         clamp_negative_pressure=m.ppe.negative_pressure == "clamp",
         skin=m.neighbours.skin * ctx.l0,

@@ -3,7 +3,12 @@
 Eq. 13:  lap P_i = (1 - gamma) rho/dt div(u*)_i + gamma rho/dt^2 (n0 - n_i)/n0,
 with the Laplacian of the LaplacianModel (eq. 11) plus the free-surface treatment's term
 a_i (P_free - P_i) (``SurfaceFlags.diagonal``; NSD: conceptual particles at P_free = 0); n0 is
-each particle's reference number density.  With a compressibility alpha the left side
+each particle's reference number density.  Dummies are no unknowns; by default they are left
+out of the Laplacian, which makes a wall row's pressure gradient along the wall normal zero;
+with ``dummy_accel`` each enters at P_d = P_i + rho (g - a) . (r_d - r_i), the row's own
+pressure extrapolated with the wall's effective gravity (a known term on the right-hand
+side), so that dP/dn = rho (g - a) . n and a hydrostatic field solves the PPE at a floor
+too.  With a compressibility alpha the left side
 gains -rho alpha/dt^2 (P_i - P_i^n): the velocity part is then the compressible continuity
 div u = -alpha DP/Dt, and since the PND part gets the same memory, the fluid at rest keeps
 n = n0 (no compression bias, unlike Koshizuka's form -rho alpha/dt^2 P_i without P^n, where
@@ -86,6 +91,9 @@ def _fill_rows(
     dt,
     compressibility,
     pressure,
+    body,
+    dummy_accel,
+    dummy_terms,
     row_ptr,
     cols,
     data,
@@ -97,6 +105,7 @@ def _fill_rows(
         p = row_ptr[k] + 1
         diag = 0.0
         div = 0.0
+        known = 0.0  # the dummies' part of the Laplacian, moved to the right-hand side
         for q in range(indptr[i], indptr[i + 1]):
             r = pair_r[q]
             # beyond the pair's support (r = -1): no term, by selects rather than a jump (a
@@ -112,9 +121,14 @@ def _fill_rows(
             du = (vel[j, 0] - vel[i, 0]) * dx + (vel[j, 1] - vel[i, 1]) * dy
             g = grad_geometry(r, w, vol[j])
             div += cg * du * g if inside else 0.0
-            if kind[j] == DUMMY or not inside:
+            if not inside:
                 continue
             a = pair_constant(c_lap, h_ref, hij, p_lap) * lap_weight(r, w, vol[j])
+            if kind[j] == DUMMY:
+                if dummy_terms:  # P_d - P_i = rho (g - a_solid) . (r_d - r_i): known
+                    b = body[j] + 1
+                    known += a * rho * (dummy_accel[b, 0] * dx + dummy_accel[b, 1] * dy)
+                continue
             diag += a
             kj = unknown_of[j]
             if kj >= 0:
@@ -131,7 +145,7 @@ def _fill_rows(
             n0[i] - source_density[i]
         ) / n0[i]
         source -= stiffness * pressure[i]
-        rhs[k] = -vol[i] * source
+        rhs[k] = -vol[i] * (source - known)
 
 
 def assemble_ppe(
@@ -147,12 +161,15 @@ def assemble_ppe(
     dt: float,
     divergence_out: np.ndarray,
     compressibility: float = 0.0,
+    dummy_accel: np.ndarray | None = None,
 ) -> PPESystem:
     """Build the symmetric PPE of the current (predicted) state; ``constants`` are the
     :class:`~mpsframe.normalisation.OperatorConstants`, ``n0`` the reference densities; the
     pair values are those the number density stored at these positions
     (``neighbours.values``); ``compressibility`` alpha (1/Pa) uses ``state.pressure`` as
-    P^n."""
+    P^n; ``dummy_accel`` ((1 + bodies, 2), g - a of the tank and of each body) puts the
+    dummies in the Laplacian at the row's own pressure extrapolated hydrostatically (None:
+    dummies left out)."""
     n = state.n
     kind = state.kind[:n]
     solved = (kind != DUMMY) & ~flags.dirichlet[:n]
@@ -168,12 +185,14 @@ def assemble_ppe(
     cols = np.empty(row_ptr[-1], np.int32)
     data = np.empty(row_ptr[-1])
     rhs = np.empty(particle_of.size)
+    accel = np.zeros((1, 2)) if dummy_accel is None else np.ascontiguousarray(dummy_accel, float)
     _fill_rows(
         state.position, state.velocity, state.volume, state.kind, particle_of, unknown_of,
         nb.indptr, nb.indices, pv.r, pv.w, pv.h,
         laplacian.pair_weight, c.c_lap, c.p_lap, gradient.geometry, c.c_grad, c.p_grad,
         c.h_ref, flags.diagonal, flags.source_density, n0, gamma, rho, dt, compressibility,
-        state.pressure, row_ptr, cols, data, rhs, divergence_out,
+        state.pressure, state.body, accel, dummy_accel is not None, row_ptr, cols, data, rhs,
+        divergence_out,
     )  # fmt: skip
     coordinates = state.position[particle_of]
     return PPESystem(row_ptr, cols, data, rhs, unknown_of, particle_of, coordinates)

@@ -351,6 +351,11 @@ class Simulation:
             dt,
             w.divergence,
             m.compressibility,
+            (
+                self.coupling.dummy_accelerations(self.settings.g, self.time)
+                if m.hydrostatic_wall
+                else None
+            ),
         )
 
     def _solve_pressure(self, system) -> PressureSolve:

@@ -87,6 +87,12 @@ class PPESection(Section):
     negative_pressure: Literal["clamp", "keep"] = Field(
         "clamp", description="clamp: P < 0 -> 0 after the solve"
     )
+    wall_condition: Literal["zero_gradient", "hydrostatic"] = Field(
+        "zero_gradient",
+        description="the PPE's condition at walls: zero_gradient leaves the dummy particles "
+        "out of the Laplacian (dP/dn = 0 at the rows beside a wall); hydrostatic puts them in "
+        "at the row's own pressure extrapolated with the wall's g - a (dP/dn = rho (g - a).n)",
+    )
     sound_speed: float | None = Field(
         None,
         gt=0,
