@@ -140,6 +140,19 @@ def centred_moving_average(time: np.ndarray, values: np.ndarray, window: float):
     return mean, ok
 
 
+def ensemble_median(times, values, step: float) -> tuple[np.ndarray, np.ndarray]:
+    """(t, median): the point-by-point median of several runs' signals (``times[k]``,
+    ``values[k]``, each on its own time steps), interpolated on a common grid of ``step``
+    over the time they all cover; what an experiment's median over repetitions is to one
+    run of it."""
+    start = max(float(t[0]) for t in times)
+    end = min(float(t[-1]) for t in times)
+    grid = np.arange(start, end + 0.5 * step, step)
+    grid = grid[grid <= end]
+    stacked = np.array([np.interp(grid, t, v) for t, v in zip(times, values, strict=True)])
+    return grid, np.median(stacked, axis=0)
+
+
 def pressure_against_experiment(
     time: np.ndarray,
     pressure: np.ndarray,

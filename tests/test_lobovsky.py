@@ -9,6 +9,7 @@ import pytest
 from mpsframe.reference import (
     LOBOVSKY_HEIGHT,
     LOBOVSKY_SENSORS,
+    ensemble_median,
     lobovsky_front,
     lobovsky_front_rms,
     lobovsky_pressure,
@@ -69,3 +70,13 @@ def test_the_front_compared_with_itself_is_exact_and_a_shift_is_not():
 def test_an_unknown_sensor_is_refused():
     with pytest.raises(ValueError, match=r"sensor must be one of \[1, 2, 3, 4\]"):
         lobovsky_pressure(5)
+
+
+def test_ensemble_median_takes_the_pointwise_median_on_a_common_grid():
+    """Three runs on their own time steps: the median is the middle run's value wherever the
+    three are ordered, over the time all of them cover, on the grid asked for."""
+    t1, t2, t3 = np.linspace(0, 1, 11), np.linspace(0.1, 1.2, 23), np.linspace(-0.5, 0.9, 15)
+    t, m = ensemble_median([t1, t2, t3], [t1 * 0 + 1.0, 2.0 + t2, 3.0 + 0 * t3], 0.05)
+    assert t[0] == pytest.approx(0.1) and t[-1] <= 0.9 + 1e-12
+    np.testing.assert_allclose(np.diff(t), 0.05)
+    np.testing.assert_allclose(m, np.minimum(2.0 + t, 3.0))

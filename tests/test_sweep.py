@@ -284,13 +284,16 @@ def test_shipped_sweeps_have_the_intended_points():
         "avsp_region.yaml", "time_step.yaml", "time_step_scenes.yaml",
         "time_step_obstacle.yaml", "time_step_l80.yaml", "ppe_tolerance.yaml",
         "wall_pressure_noise.yaml", "collision_swept.yaml", "lobovsky_pressure.yaml",
-        "shifting.yaml",
+        "shifting.yaml", "lobovsky_ensemble.yaml",
     }  # fmt: skip
     stability = load_sweep(SWEEPS / "stability.yaml")
     assert len(stability.points) == 7 * 5 * 3
     lobovsky = load_sweep(SWEEPS / "lobovsky_pressure.yaml")
     (default,) = [p for p in lobovsky.points if p.variant == "default"]
     assert default.config_hash == config_hash(load_config(CONFIGS / "lobovsky_dam_break.yaml"))
+    ensemble = load_sweep(SWEEPS / "lobovsky_ensemble.yaml")  # realizations: g 1e-13 apart
+    assert ensemble.points[0].config_hash == default.config_hash
+    assert len({p.config_hash for p in ensemble.points}) == len(ensemble.points) == 8
     assert {p.variant for p in stability.points} == {"default", "classic", "no_collision"}
     obstacle = load_sweep(SWEEPS / "vsp_vs_avsp.yaml")
     assert len(obstacle.points) == 6

@@ -10,6 +10,11 @@ against the median (tau = t sqrt(g/H) 2-7, p / (rho g H), H = 0.3 m, no time shi
 inside the 2.5-97.5 % band, arrival, peak and its tau, plateau (tau 4-6) and noise, with the
 median's own values beside them.  Draws the four sensors (median and band) with the runs'
 probes over them to docs/figures/lobovsky_pressure.png unless ``-o`` says otherwise.
+
+With ``--ensemble`` the runs are realizations of one setting (configs/sweeps/
+lobovsky_ensemble.yaml): it adds the rows of their point-by-point median over the first 1, 2,
+4, ... runs and all of them (:func:`mpsframe.reference.ensemble_median`, on the data's 0.5 ms
+grid), the experiment's own kind of curve, and draws that median over the runs.
 """
 
 from __future__ import annotations
@@ -23,9 +28,12 @@ import mpsframe
 from mpsframe.reference import (
     LOBOVSKY_HEIGHT,
     LOBOVSKY_SENSORS,
+    ensemble_median,
     lobovsky_pressure,
     pressure_against_experiment,
 )
+
+STEP = 0.0005  # the vendored data's sampling (s)
 
 FIGURE = Path(__file__).resolve().parents[1] / "figures" / "lobovsky_pressure.png"
 
@@ -50,11 +58,31 @@ def row(label: str, sensor: int, c: dict[str, float]) -> str:
     return "| " + " | ".join(cells) + " |"
 
 
+def ensemble_rows(paths: list[Path], curves: list) -> list:
+    """Print the median-over-realizations rows; return the curves to draw: the median of all
+    runs first, then the single runs."""
+    runs = [probes(path) for path in paths]
+    rho, g = runs[0][2], runs[0][3]
+    sizes = sorted({*(2**k for k in range(len(runs).bit_length()) if 2**k < len(runs)),
+                    len(runs)})  # fmt: skip
+    median = {}
+    for size in sizes:
+        for sensor in LOBOVSKY_SENSORS:
+            t, m = ensemble_median([r[0] for r in runs[:size]],
+                                   [r[1][sensor] for r in runs[:size]], STEP)  # fmt: skip
+            median[sensor] = m
+            c = pressure_against_experiment(t, m, rho, g, sensor)
+            print(row(f"median of {size}", sensor, c))
+    tau = t * np.sqrt(g / LOBOVSKY_HEIGHT)
+    return [(f"median of {len(runs)} runs", tau, median, rho * g * LOBOVSKY_HEIGHT)] + curves
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", type=Path)
     parser.add_argument("--labels", nargs="*")
     parser.add_argument("-o", "--output", type=Path, default=FIGURE)
+    parser.add_argument("--ensemble", action="store_true", help="the runs are realizations")
     args = parser.parse_args(argv)
     labels = args.labels or [p.stem for p in args.runs]
     header = ["run", "sensor", "RMS vs median", "RMS of 25 ms means", "in band", "arrival tau",
@@ -68,6 +96,8 @@ def main(argv: list[str] | None = None) -> None:
         for sensor in LOBOVSKY_SENSORS:
             c = pressure_against_experiment(time, p[sensor], rho, g, sensor)
             print(row(label if status == "completed" else f"{label} ({status})", sensor, c))
+    if args.ensemble:
+        curves = ensemble_rows(args.runs, curves)
 
     import matplotlib
 
@@ -81,7 +111,11 @@ def main(argv: list[str] | None = None) -> None:
             ax.fill_between(ref[:, 0], ref[:, 1], ref[:, 3], color="0.85", label="2.5-97.5 %")
         ax.plot(ref[:, 0], ref[:, 2], color="k", lw=1.2, label="experiment, median")
         for k, (label, tau, p, scale) in enumerate(curves):
-            ax.plot(tau, p[sensor] / scale, lw=0.8 if k else 1.0, label=label)
+            single = args.ensemble and k > 0  # a realization: drawn light, labelled once
+            ax.plot(tau, p[sensor] / scale, lw=0.6 if single else (0.8 if k else 1.0),
+                    color="tab:orange" if single else None, alpha=0.35 if single else 1.0,
+                    zorder=2 if single else 3,
+                    label=("single runs" if k == 1 else None) if single else label)  # fmt: skip
         height = 1000 * LOBOVSKY_SENSORS[sensor]
         ax.set_ylabel(f"S{sensor} ({height:.0f} mm)\np / (rho g H)")
         ax.set_xlim(2.0, 7.2)
