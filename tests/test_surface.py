@@ -54,16 +54,13 @@ def test_nsd_adds_conceptual_particles_only_near_the_free_surface():
     assert (flags.deficit[dry_wall] > 0).all()
 
 
-def _top_rows_on_hydrostatic_lattice(surface: list[str], rows: int = 3):
-    """The still tank's initial lattice with P = rho g (H - y): per row below the surface
-    (away from the side walls), mean grad_y P / (rho g) (eq. 9 + the treatment's term) and
-    the Laplacian with the treatment's term, lap P l0 / (rho g); exact: -1 and 0."""
-    l0, depth = 0.004, 0.08
+def _hydrostatic_gradient(surface: list[str], l0: float = 0.004, depth: float = 0.08):
+    """The still tank's initial lattice with P = rho g (H - y) on every particle (0 above the
+    water): (sim, state, flags, grad P) with grad P the step's (eq. 9 + the treatment's term)."""
     sim, s, flags = _initial(surface, l0)
     n, m, nb = s.n, sim.method, sim.neighbours
     rho, g = sim.settings.rho, sim.settings.g
-    x, y = s.position[:n, 0], s.position[:n, 1]
-    s.pressure[:n] = np.maximum(rho * g * (depth - y), 0.0)
+    s.pressure[:n] = np.maximum(rho * g * (depth - s.position[:n, 1]), 0.0)
     pv, c, w = nb.values, m.constants, sim.work
     w.ensure(s.capacity)
     pressure_gradient(
@@ -72,6 +69,19 @@ def _top_rows_on_hydrostatic_lattice(surface: list[str], rows: int = 3):
         c.h_ref, c.p_grad, w.grad, w.grad_solid,
     )  # fmt: skip
     m.surface.add_gradient(s, nb, m.gradient, c, flags, w.grad, w.grad_surface)
+    return sim, s, flags, w.grad[:n]
+
+
+def _top_rows_on_hydrostatic_lattice(surface: list[str], rows: int = 3):
+    """The still tank's initial lattice with P = rho g (H - y): per row below the surface
+    (away from the side walls), mean grad_y P / (rho g) (eq. 9 + the treatment's term) and
+    the Laplacian with the treatment's term, lap P l0 / (rho g); exact: -1 and 0."""
+    l0 = 0.004
+    sim, s, flags, grad = _hydrostatic_gradient(surface, l0)
+    n, m, nb = s.n, sim.method, sim.neighbours
+    rho, g = sim.settings.rho, sim.settings.g
+    x, y = s.position[:n, 0], s.position[:n, 1]
+    pv, c = nb.values, m.constants
     lap = np.zeros(n)
     laplacian_of_scalar(
         s.pressure, s.volume, s.kind, nb.rows, nb.indptr, nb.indices, pv.r, pv.w, pv.h,
@@ -84,7 +94,7 @@ def _top_rows_on_hydrostatic_lattice(surface: list[str], rows: int = 3):
     out = []
     for k in range(rows):
         row = middle & np.isclose(y, top - k * l0)
-        out.append((w.grad[:n][row, 1].mean() / (rho * g), lap[row].mean() * l0 / (rho * g)))
+        out.append((grad[row, 1].mean() / (rho * g), lap[row].mean() * l0 / (rho * g)))
     return out
 
 
@@ -104,24 +114,14 @@ def test_extrapolation_beside_a_wall_takes_the_dry_wall_above_the_water_as_air()
     field is exact in the corner too: grad P = -rho g to 1e-9 in the top three rows of the
     five columns beside the wall (without the correction the top row had -0.744, -0.887 and
     -0.985 rho g in the first three columns, its depth 0.98 l0 instead of 0.5)."""
-    l0, depth = 0.004, 0.08
-    sim, s, flags = _initial(EXTRAPOLATED, l0)
-    n, m, nb = s.n, sim.method, sim.neighbours
-    rho, g = sim.settings.rho, sim.settings.g
+    l0 = 0.004
+    sim, s, flags, grad = _hydrostatic_gradient(EXTRAPOLATED, l0)
+    n = s.n
     x, y = s.position[:n, 0], s.position[:n, 1]
-    s.pressure[:n] = np.maximum(rho * g * (depth - y), 0.0)
-    pv, c, w = nb.values, m.constants, sim.work
-    w.ensure(s.capacity)
-    pressure_gradient(
-        s.position, s.pressure, s.volume, s.kind, nb.fluid_rows, nb.indptr, nb.indices, pv.r,
-        pv.w, pv.h, m.gradient.value, m.gradient.geometry, m.gradient.needs_minimum, c.c_grad,
-        c.h_ref, c.p_grad, w.grad, w.grad_solid,
-    )  # fmt: skip
-    m.surface.add_gradient(s, nb, m.gradient, c, flags, w.grad, w.grad_surface)
     fluid = s.kind[:n] == Kind.FLUID
     top, left = y[fluid].max(), x[fluid].min()
-    grad = w.grad[:n] / (rho * g)
-    theta = m.surface.depth[:n]
+    grad = grad / (sim.settings.rho * sim.settings.g)
+    theta = sim.method.surface.depth[:n]
     for row in range(3):
         for column in range(5):
             i = np.flatnonzero(fluid & np.isclose(y, top - row * l0)
