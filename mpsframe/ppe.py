@@ -3,20 +3,24 @@
 Eq. 13:  lap P_i = (1 - gamma) rho/dt div(u*)_i + gamma rho/dt^2 (n0 - n_i)/n0,
 with the Laplacian of the LaplacianModel (eq. 11) plus the free-surface treatment's term
 a_i (P_free - P_i) (``SurfaceFlags.diagonal``; NSD: conceptual particles at P_free = 0); n0 is
-each particle's reference number density.  Dummies are no unknowns; by default they are left
-out of the Laplacian, which makes a wall row's pressure gradient along the wall normal zero;
-with ``dummy_accel`` each enters at P_d = P_i + rho (g - a) . (r_d - r_i), the row's own
-pressure extrapolated with the wall's effective gravity (a known term on the right-hand
-side), so that dP/dn = rho (g - a) . n and a hydrostatic field solves the PPE at a floor
-too.  With a compressibility alpha the left side
-gains -rho alpha/dt^2 (P_i - P_i^n): the velocity part is then the compressible continuity
+each particle's reference number density.  A pair uses its smoothing length h_ij and the
+constants at h_ij (see ``operators``).  Each row is multiplied by -V_i, which makes the matrix
+symmetric positive definite for any mix of volumes and sizes (entries -C(h_ij) w(r, h_ij)
+V_i V_j), so CG and AMG apply.  Unknowns are the fluid and wall particles that are not
+Dirichlet.
+
+Dummies are no unknowns.  By default they enter the divergence only, and the rows beside a
+wall, missing their part of the Laplacian, impose dP/dn = 0 there.  With ``dummy_accel``
+(``method.ppe.wall_condition: hydrostatic``) each enters the Laplacian at
+P_d = P_i + rho (g - a) . (r_d - r_i), the row's own pressure extrapolated with the wall's
+effective gravity: a known term on the right-hand side, so that dP/dn = rho (g - a) . n and a
+hydrostatic field solves the PPE at a floor too, with the matrix unchanged.
+
+With a compressibility alpha (``method.ppe.sound_speed``) the left side gains
+-rho alpha/dt^2 (P_i - P_i^n): the velocity part is then the compressible continuity
 div u = -alpha DP/Dt, and since the PND part gets the same memory, the fluid at rest keeps
 n = n0 (no compression bias, unlike Koshizuka's form -rho alpha/dt^2 P_i without P^n, where
-the rest density is n0 (1 + alpha P)).  A pair
-uses its smoothing length h_ij and the constants at h_ij (see ``operators``).  Each row is
-multiplied by -V_i, which makes the matrix symmetric positive definite for any mix of volumes
-and sizes (entries -C(h_ij) w(r, h_ij) V_i V_j), so CG and AMG apply.  Unknowns are the
-fluid and wall particles that are not Dirichlet; dummies only enter the divergence.
+the rest density is n0 (1 + alpha P)).
 """
 
 from __future__ import annotations
