@@ -102,7 +102,6 @@ class PPESection(Section):
     )
 
 
-
 class NeighbourSection(Section):
     skin: float = Field(0.4, ge=0, description="Verlet skin in units of l0")
     reorder: int = Field(
