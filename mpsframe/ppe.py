@@ -125,13 +125,12 @@ def _fill_rows(
             du = (vel[j, 0] - vel[i, 0]) * dx + (vel[j, 1] - vel[i, 1]) * dy
             g = grad_geometry(r, w, vol[j])
             div += cg * du * g if inside else 0.0
-            if not inside:
+            if not inside or (kind[j] == DUMMY and not dummy_terms):
                 continue
             a = pair_constant(c_lap, h_ref, hij, p_lap) * lap_weight(r, w, vol[j])
-            if kind[j] == DUMMY:
-                if dummy_terms:  # P_d - P_i = rho (g - a_solid) . (r_d - r_i): known
-                    b = body[j] + 1
-                    known += a * rho * (dummy_accel[b, 0] * dx + dummy_accel[b, 1] * dy)
+            if kind[j] == DUMMY:  # P_d - P_i = rho (g - a_solid) . (r_d - r_i): known
+                b = body[j] + 1
+                known += a * rho * (dummy_accel[b, 0] * dx + dummy_accel[b, 1] * dy)
                 continue
             diag += a
             kj = unknown_of[j]
