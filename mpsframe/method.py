@@ -301,7 +301,7 @@ def build_method(config, registry: Registry | None = None) -> Method:
     """
     registry = registry or get_registry()
     m = config.method
-    base = build_context(config)
+    base = replace(build_context(config), registry=registry)
     kernel = build_component(registry, "kernel", m.kernel, base, "method.kernel")
     check_kernel_reach(kernel, base.l0)
     check_footprint(config, kernel.support)  # before the lattice sums and the scene allocate

@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from mpsframe.interfaces import FlowView
+from mpsframe.region_claims import claim
 from mpsframe.state import Kind, ParticleState
 
 CYCLE = 5
@@ -186,14 +188,20 @@ class SplitCoalesce:
 
     # --- the cycle ----------------------------------------------------------------------
 
-    def advance(self, state: ParticleState, step: int, time: float, neighbours, bodies=()):
-        """Progress running processes; at a cycle start finish them and start new ones."""
+    def advance(
+        self, state: ParticleState, step: int, time: float, neighbours, bodies=(),
+        reference_density=None,
+    ):  # fmt: skip
+        """Progress running processes; at a cycle start finish them and start new ones.
+        ``reference_density``: n0 of every particle's own size (a callable, for flow-driven
+        regions)."""
         stats = RefinementStats()
         if step % CYCLE == 0:
             stats.n_merge = self._finish(state)
             self.update_regions(time, bodies)
-            self.assign_regions(state)
             neighbours.update(state)
+            flow = FlowView(state, neighbours, reference_density, time, tuple(bodies))
+            self.assign_regions(state, flow, step // CYCLE)
             n_split, waits = self._start_splits(state, neighbours)
             neighbours.update(state)
             self._start_pairs(state, neighbours)
@@ -212,22 +220,22 @@ class SplitCoalesce:
         self.region_time = time
 
     def signed_distances(self, positions: np.ndarray) -> np.ndarray:
-        if not self.regions:
+        """Signed distances of points to the regions that are shapes (flow-driven regions
+        have no boundary: their columns are left out)."""
+        shapes = [r for r in self.regions if not r.flow_driven]
+        if not shapes:
             return np.zeros((positions.shape[0], 0))
-        return np.column_stack([r.signed_distance(positions) for r in self.regions])
+        return np.column_stack([r.signed_distance(positions) for r in shapes])
 
-    def assign_regions(self, state: ParticleState) -> None:
-        """Region of every idle fluid particle by the entry criterion."""
+    def assign_regions(self, state: ParticleState, flow: FlowView, cycle: int = 0) -> None:
+        """Region of every idle fluid particle: the entry criterion, each region's hold and
+        cap (:mod:`mpsframe.region_claims`)."""
         n = state.n
         idle = (state.kind[:n] == Kind.FLUID) & (state.status[:n] == 0)
         idx = np.flatnonzero(idle)
         if idx.size == 0:
             return
-        sd = self.signed_distances(state.position[idx])
-        buffer = np.array([r.buffer for r in self.regions])
-        state.region[idx] = self.criterion.assign(
-            sd, state.diameter[idx], state.region[idx], buffer
-        )
+        state.region[idx] = claim(self.criterion, self.regions, flow, idx, cycle)
 
     def intervals(self, region: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per-particle (V_min, V_max) for region indices (-1: background)."""
@@ -301,6 +309,8 @@ class SplitCoalesce:
         state.parent[s] = np.repeat(parent, 6)
         state.status[s] = 1
         state.shift[s] = per_step.reshape(-1, 2)
+        for column in state.extra.values():  # the daughters inherit what else the mother holds
+            column[s] = np.repeat(column[mothers], 6, axis=0)
         return m, waits
 
     # --- coalescing ---------------------------------------------------------------------

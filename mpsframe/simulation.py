@@ -278,8 +278,9 @@ class Simulation(Resumable):
         if self.refiner is None:
             return
         stats = self.refiner.advance(
-            self.state, self.step_index, self.time, self.neighbours, self.method.bodies
-        )
+            self.state, self.step_index, self.time, self.neighbours, self.method.bodies,
+            reference_density=self._reference_density,
+        )  # fmt: skip
         if stats.changed:
             self._structure_changed = True
         self.refinement_stats = stats

@@ -32,7 +32,9 @@ def make_context(
 ) -> BuildContext:
     """A build context at spacing ``l0``; with ``kernel`` (and its params), carrying that
     kernel's h, support and self weight, as every component after the kernel gets it in a run."""
-    ctx = BuildContext(l0=l0, rho=1000.0, nu=1e-6, gravity=(0.0, -9.8), seed=0)
+    ctx = BuildContext(
+        l0=l0, rho=1000.0, nu=1e-6, gravity=(0.0, -9.8), seed=0, registry=get_registry()
+    )
     if kernel is None:
         return ctx
     cls = get_registry().get("kernel", kernel)

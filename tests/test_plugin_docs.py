@@ -80,7 +80,7 @@ def test_every_python_block_is_a_plugin_module_and_every_slot_has_one(documented
             assert registry.get(cls.slot, cls.name) is cls
             assert cls.summary and cls.__module__ == module.__name__
             slots.append(cls.slot)
-    assert sorted(slots) == sorted(INTERFACES)  # one example per slot, no slot left out
+    assert sorted(set(slots)) == sorted(INTERFACES)  # every slot has an example (region: two)
 
 
 def test_the_documented_components_run_together(documented, tmp_path):

@@ -18,7 +18,12 @@ from mpsframe.interfaces.pairs import (
     LaplacianModel,
     SmoothingLength,
 )
-from mpsframe.interfaces.resolution import CoalescingRule, RefinementCriterion, Region
+from mpsframe.interfaces.resolution import (
+    CoalescingRule,
+    FlowView,
+    RefinementCriterion,
+    Region,
+)
 from mpsframe.interfaces.scene import Metric, MovingBody
 from mpsframe.interfaces.steps import (
     Collision,
@@ -60,6 +65,7 @@ __all__ = [
     "Collision",
     "CollisionStats",
     "Component",
+    "FlowView",
     "GradientModel",
     "INTERFACES",
     "Kernel",

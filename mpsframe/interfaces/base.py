@@ -57,6 +57,9 @@ class BuildContext:
     self_weight: float | None = None
     #: the kernel's ``@njit`` w(r, h), for components that integrate it (NSD's depth table)
     kernel_weight: Any = None
+    #: the component registry, for components that are built from others (a ``combine``
+    #: region builds its member regions through it)
+    registry: Any = None
 
     def with_kernel(self, kernel: Kernel) -> BuildContext:
         """This context plus the kernel's h, support and self weight."""

@@ -1,10 +1,12 @@
 """Interfaces of variable resolution: the entry criterion (and its split/coalesce engine), the
-coalescing partner rule, the refinement regions.
+coalescing partner rule, the refinement regions (a shape, or the flow: :class:`FlowView`).
 """
 
 from __future__ import annotations
 
 from abc import abstractmethod
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -12,7 +14,29 @@ import numpy as np
 from mpsframe.interfaces.base import Component
 
 if TYPE_CHECKING:
+    from mpsframe.neighbors import NeighbourList
     from mpsframe.refinement import SplitCoalesce
+    from mpsframe.state import ParticleState
+
+
+@dataclass(frozen=True)
+class FlowView:
+    """What a region may read of the flow when it claims particles (once per cycle, after the
+    cycle's merges, before its splits; indices are the state's current ones).
+
+    ``state``: positions, velocities, pressure, number density, sizes and kinds of every
+    particle (solids too: wall and body particles carry their own velocity);
+    ``neighbours``: the Verlet list of the current particle set (pairs within the kernel's
+    support plus the skin); ``reference_density``: n0 of each particle's own size (a
+    particle's number density below a fraction of it marks the free surface);
+    ``time`` and ``bodies``: as :meth:`Region.update` gets them.
+    """
+
+    state: ParticleState
+    neighbours: NeighbourList
+    reference_density: Callable[[], Any]
+    time: float
+    bodies: Sequence[Any] = ()
 
 class RefinementCriterion(Component):
     """Entry criterion: which refinement region each fluid particle belongs to.
@@ -132,4 +156,30 @@ class Region(Component):
 
     def update(self, time: float, bodies: Any) -> None:
         """Move the region to ``time`` (static regions do nothing)."""
+
+    @property
+    def flow_driven(self) -> bool:
+        """True when membership follows the flow (:meth:`particle_distance`), not a shape:
+        such a region has no boundary to draw or to count diameters near."""
+        return False
+
+    def particle_distance(self, flow: FlowView, particles: np.ndarray) -> np.ndarray:
+        """Signed distance (m, negative: the region claims it) of the given particles, the
+        entry criterion's input.  A shape's is its centre's :meth:`signed_distance`; a
+        flow-driven region measures how far a particle is from needing the fine size (a
+        distance to the free surface, a time to contact times the closing speed, an
+        indicator's margin)."""
+        return self.signed_distance(flow.state.position[particles])
+
+    @property
+    def hold(self) -> int:
+        """Cycles a member stays after it last qualified (0: only the criterion's buffer).
+        Daughters then never coalesce in the cycle after their split."""
+        return 0
+
+    @property
+    def cap(self) -> int | None:
+        """At most this many particles of the region's reference size (members count by
+        volume); beyond it the least needed (largest distance) go back first."""
+        return None
 
