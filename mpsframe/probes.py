@@ -11,7 +11,12 @@ centre line l0/2 inside the face).  A fluid probe (``point: [x, y]``) is a Shepa
 a dry probe reads p = 0 and u = v = NaN).
 
 Each probe writes one row per step to ``/diagnostics/probes/NAME``: (pressure, u, v, fill),
-``fill`` NaN for wall probes; the dataset's attributes hold its kind and position.
+``fill`` NaN for wall probes read from the wall layer; the dataset's attributes hold its kind
+and position.  A wall probe may read the fluid instead (``read: fluid``: the Shepard
+interpolation above at the point on the wall's face; ``read: finest``: the fluid while the
+fluid particles it weighs are finer than the wall's, else the wall layer): a variable-size run
+whose fine particles reach a wall of coarse wall particles then reads the pressure at the fine
+spacing, where the wall layer's would be interpolated between particles one coarse l0 apart.
 """
 
 from __future__ import annotations
@@ -43,6 +48,8 @@ class Probe:
     kind: str
     position: tuple[float, float]
     wall: str | None = None
+    #: what a wall probe reads: wall | fluid | finest
+    read: str = "wall"
 
     @property
     def dataset(self) -> str:
@@ -61,7 +68,7 @@ def probes_of(config: Any) -> list[Probe]:
                 "ceiling": tank.height if tank else 0.0}[spec.wall]  # fmt: skip
         along, _ = WALL_AXES[spec.wall]
         pos = (float(spec.at), face) if along == 0 else (face, float(spec.at))
-        out.append(Probe(spec.name, "wall", pos, spec.wall))
+        out.append(Probe(spec.name, "wall", pos, spec.wall, spec.read))
     return out
 
 
@@ -95,11 +102,12 @@ def _wall_sample(pos, p, vel, kind, body, n, along, across, line, half_gap, at, 
 @njit(cache=True)
 def _fluid_sample(pos, p, vel, vol, kind, h, n, x, y, weight, support_ratio, n0, out):
     """Shepard interpolation at (x, y) over fluid particles at their own h; ``out`` = (p, u,
-    v, fill)."""
+    v, fill); returns the weighted mean diameter of the particles it weighed (0 if none)."""
     s = 0.0
     sp = 0.0
     su = 0.0
     sv = 0.0
+    sd = 0.0
     for j in range(n):
         if kind[j] != _FLUID:
             continue
@@ -113,15 +121,17 @@ def _fluid_sample(pos, p, vel, vol, kind, h, n, x, y, weight, support_ratio, n0,
         sp += wv * p[j]
         su += wv * vel[j, 0]
         sv += wv * vel[j, 1]
+        sd += wv * math.sqrt(vol[j])
     out[3] = s / n0
     if s > 0.0:
         out[0] = sp / s
         out[1] = su / s
         out[2] = sv / s
-    else:
-        out[0] = 0.0
-        out[1] = np.nan
-        out[2] = np.nan
+        return sd / s
+    out[0] = 0.0
+    out[1] = np.nan
+    out[2] = np.nan
+    return 0.0
 
 
 class ProbeSampler:
@@ -141,6 +151,8 @@ class ProbeSampler:
             sign = -1.0 if probe.wall in ("left", "floor") else 1.0
             line = probe.position[across] + sign * 0.5 * gap
             self._walls[probe.name] = (along, across, line, 0.25 * gap)
+        #: the wall particles' size: a ``finest`` probe reads the fluid where it is finer
+        self.wall_diameter = float(min(tank.spacing)) if self._walls else 0.0
 
     def row(self, state, smoothing_length: np.ndarray) -> dict[str, np.ndarray]:
         """One (pressure, u, v, fill) per probe; ``smoothing_length``: each particle's h."""
@@ -149,16 +161,18 @@ class ProbeSampler:
         for probe in self.probes:
             values = np.full(len(COLUMNS), np.nan)
             x, y = probe.position
-            if probe.kind == "wall":
+            if probe.kind == "fluid" or probe.read != "wall":
+                k = self.kernel
+                size = _fluid_sample(s.position, s.pressure, s.velocity, s.volume, s.kind,
+                                     smoothing_length, n, x, y, k.weight, k.support_ratio,
+                                     self.n0, values)  # fmt: skip
+                coarse = probe.read == "finest" and not 0 < size < 0.99 * self.wall_diameter
+            if probe.kind == "wall" and (probe.read == "wall" or coarse):
                 along, across, line, half_gap = self._walls[probe.name]
                 at = probe.position[along]
+                values[3] = np.nan
                 _wall_sample(s.position, s.pressure, s.velocity, s.kind, s.body, n, along,
                              across, line, half_gap, at, values)  # fmt: skip
-            else:
-                k = self.kernel
-                _fluid_sample(s.position, s.pressure, s.velocity, s.volume, s.kind,
-                              smoothing_length, n, x, y, k.weight, k.support_ratio, self.n0,
-                              values)  # fmt: skip
             out[probe.dataset] = values
         return out
 
@@ -166,6 +180,7 @@ class ProbeSampler:
         """Per dataset: the probe's kind, position (m), wall and column names."""
         return {
             p.dataset: {"kind": p.kind, "position": np.asarray(p.position),
-                        "wall": p.wall or "", "columns": ",".join(COLUMNS)}  # fmt: skip
+                        "wall": p.wall or "", "read": p.read,
+                        "columns": ",".join(COLUMNS)}  # fmt: skip
             for p in self.probes
         }

@@ -59,6 +59,41 @@ def test_a_wall_probe_interpolates_the_wall_layer_between_its_particles(tmp_path
     assert value == pytest.approx(expected, rel=1e-12) and value > 0
 
 
+def test_a_wall_probe_reads_the_fluid_at_the_face_and_the_finest_where_it_is_finer(tmp_path):
+    """``read: fluid`` is the Shepard interpolation of the fluid at the point on the face (the
+    same sum as a fluid probe placed there); ``read: finest`` reads it only where the fluid it
+    weighs is finer than the wall's particles, else the wall layer."""
+    probes = [
+        {"name": "W", "wall": "right", "at": 0.02},
+        {"name": "F", "wall": "right", "at": 0.02, "read": "fluid"},
+        {"name": "B", "wall": "right", "at": 0.02, "read": "finest"},
+        {"name": "P", "point": [0.08, 0.02]},
+    ]
+    sim = _sim(tmp_path, probes)
+    sim.prepare()
+    s = sim.state
+    row = sim.diagnostics.probes.row(s, sim.neighbours.h)
+    np.testing.assert_array_equal(row["probes/F"], row["probes/P"])
+    # the linear field, weighed symmetrically about the probe's height: exact
+    assert row["probes/F"][0] == pytest.approx(RHO * G * (0.08 - 0.02), rel=1e-12)
+    np.testing.assert_array_equal(row["probes/B"], row["probes/W"])  # same size: the wall
+    fluid = s.kind[: s.n] == Kind.FLUID
+    s.volume[: s.n][fluid] /= 7.0  # the fluid as daughters (a probe weighs volumes)
+    row = sim.diagnostics.probes.row(s, sim.neighbours.h)
+    np.testing.assert_array_equal(row["probes/B"], row["probes/F"])
+
+
+def test_read_belongs_to_wall_probes(capsys):
+    from conftest import cli
+
+    rc, _, err = cli(capsys, "validate", CONFIGS / "hydrostatic.yaml", "--set",
+                     'diagnostics.probes=[{name: P, point: [0.04, 0.02], read: fluid}]')  # fmt: skip
+    assert rc == 2 and "diagnostics.probes" in err and "read applies to a wall probe" in err
+    rc, _, err = cli(capsys, "validate", CONFIGS / "hydrostatic.yaml", "--set",
+                     'diagnostics.probes=[{name: P, wall: right, at: 0.02, read: fine}]')  # fmt: skip
+    assert rc == 2 and "wall, fluid, finest" in err.replace("'", ""), err
+
+
 def test_probes_are_written_with_their_positions_and_plotted(tmp_path):
     sim = _sim(tmp_path)
     result = sim.run()

@@ -163,11 +163,19 @@ class ProbeSpec(Section):
     at: float | None = Field(None, description="along the wall (m): the height on left/right, "
                              "x on floor/ceiling")  # fmt: skip
     point: tuple[float, float] | None = Field(None, description="[x, y] of a fluid probe (m)")
+    read: Literal["wall", "fluid", "finest"] = Field(
+        "wall",
+        description="a wall probe reads the first wall layer (wall), the fluid at the wall's "
+        "face by kernel interpolation (fluid), or the fluid where it is finer than the wall's "
+        "particles, else the wall layer (finest: variable-size runs)",
+    )
 
     @model_validator(mode="after")
     def _one_place(self):
         if self.point is not None and (self.wall is not None or self.at is not None):
             raise ValueError("give point (a fluid probe) or wall and at (a wall probe), not both")
+        if self.point is not None and self.read != "wall":
+            raise ValueError("read applies to a wall probe (a fluid probe reads the fluid)")
         if self.point is None and (self.wall is None or self.at is None):
             raise ValueError("needs point: [x, y] (a fluid probe) or wall and at (a wall probe)")
         return self
