@@ -6,9 +6,10 @@ the entry criterion reads as it reads a shape's signed distance:
 - ``free_surface``: within ``distance`` of the free surface (a fluid particle whose number
   density is below ``surface_ratio`` n0 of its size is a surface particle): the surface, a
   surge's tip and splashes arrive fine;
-- ``approach``: fluid that reaches a wall or a body within ``horizon`` seconds at its present
-  closing speed (time to contact), so water arrives at a wall already fine rather than being
-  refined after the impact: margin = gap - closing speed x horizon over the nearest solids;
+- ``approach``: fluid that reaches a wall or a body (``solids``: all, walls, bodies) within
+  ``horizon`` seconds at its present closing speed (time to contact), so water arrives at a
+  wall already fine rather than being refined after the impact: margin = gap - closing speed x
+  horizon over the nearest solids;
 - ``indicator``: an activity indicator above a threshold, margin d_i (1 - value / threshold):
   with the ``whole_particle`` entry rule a particle enters above 1.5x the threshold and leaves
   below 0.5x (the half diameter the rule adds).  ``velocity_gradient`` (1/s): the largest
@@ -135,6 +136,9 @@ class ApproachParams(FlowParams):
         0.0, ge=0, allow_inf_nan=False,
         description="closing speeds below this (m/s) do not count (water resting on a wall)",
     )  # fmt: skip
+    solids: Literal["all", "walls", "bodies"] = Field(
+        "all", description="what the water may reach: every solid, the tank's walls, the bodies"
+    )
 
 
 class ApproachRegion(FlowRegion):
@@ -147,7 +151,10 @@ class ApproachRegion(FlowRegion):
     def particle_distance(self, flow, particles):
         s, p = flow.state, self.params
         n = s.n
-        solids = np.flatnonzero(s.kind[:n] == Kind.WALL)
+        solid = s.kind[:n] == Kind.WALL
+        if p.solids != "all":
+            solid &= (s.body[:n] >= 0) == (p.solids == "bodies")
+        solids = np.flatnonzero(solid)
         if solids.size == 0 or particles.size == 0:
             return np.full(particles.size, _FAR)
         k = min(_CONTACT_CANDIDATES, solids.size)

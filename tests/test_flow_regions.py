@@ -79,6 +79,17 @@ def test_approach_counts_the_closing_speed_of_a_moving_body():
     assert margin[0] == pytest.approx(4 * L0 - 0.05, abs=1e-15)
 
 
+def test_approach_to_bodies_only_ignores_the_tank():
+    state = _towards_a_wall([1.0])  # the wall line is the tank's (body -1)
+    fluid = np.array([state.n - 1])
+    bodies = make_component("region", "approach", l0=L0, horizon=0.05, solids="bodies")
+    assert bodies.particle_distance(_view(state), fluid)[0] > 1e29  # nothing to reach
+    state.body[:21] = 0  # the same line as a body's particles
+    assert bodies.particle_distance(_view(state), fluid)[0] == pytest.approx(4 * L0 - 0.05)
+    walls = make_component("region", "approach", l0=L0, horizon=0.05, solids="walls")
+    assert walls.particle_distance(_view(state), fluid)[0] > 1e29
+
+
 def test_approach_ignores_closing_speeds_below_min_speed():
     state = _towards_a_wall([0.1])
     region = make_component("region", "approach", l0=L0, horizon=1.0, min_speed=0.2)

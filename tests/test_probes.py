@@ -86,11 +86,12 @@ def test_a_wall_probe_reads_the_fluid_at_the_face_and_the_finest_where_it_is_fin
 def test_read_belongs_to_wall_probes(capsys):
     from conftest import cli
 
-    rc, _, err = cli(capsys, "validate", CONFIGS / "hydrostatic.yaml", "--set",
-                     'diagnostics.probes=[{name: P, point: [0.04, 0.02], read: fluid}]')  # fmt: skip
+    config = CONFIGS / "hydrostatic.yaml"
+    fluid = "diagnostics.probes=[{name: P, point: [0.04, 0.02], read: fluid}]"
+    rc, _, err = cli(capsys, "validate", config, "--set", fluid)
     assert rc == 2 and "diagnostics.probes" in err and "read applies to a wall probe" in err
-    rc, _, err = cli(capsys, "validate", CONFIGS / "hydrostatic.yaml", "--set",
-                     'diagnostics.probes=[{name: P, wall: right, at: 0.02, read: fine}]')  # fmt: skip
+    wall = "diagnostics.probes=[{name: P, wall: right, at: 0.02, read: fine}]"
+    rc, _, err = cli(capsys, "validate", config, "--set", wall)
     assert rc == 2 and "wall, fluid, finest" in err.replace("'", ""), err
 
 
