@@ -124,28 +124,39 @@ def _best(fn, repeats):
     return 1e3 * best, value
 
 
-def _deflation_costs(s, side: float, q: np.ndarray, repeats: int) -> dict:
+def _deflation_costs(s, side: float, l0: float, q: np.ndarray, repeats: int) -> dict:
     """The deflation space's set-up by part, and its cost per CG iteration."""
     from mpsframe_plugins import deflation as dfl
+    from mpsframe_plugins import deflation_partition as part
 
+    work = dfl.RowWork()
     t_total, space = _best(
-        lambda: dfl.DeflationSpace(s.indptr, s.indices, s.data, s.coordinates, side), repeats
-    )
-    nc, agg, cols, vals = space.nc, space.agg, space.az_cols, space.az_vals
-    t_agg, grid = _best(lambda: dfl.aggregate_of(s.coordinates, side), repeats)
-    _, _, cx, cy, cell_aggregate, nx = grid
-    reach = (int(round(np.sqrt(cols.shape[1]))) - 1) // 2
+        lambda: dfl.DeflationSpace(s.indptr, s.indices, s.data, s.coordinates, side, l0,
+                                   work=work),
+        repeats,
+    )  # fmt: skip
+    nc, agg, rows = space.nc, space.agg, (space.az_len, space.az_cols, space.az_vals)
+    d = s.coordinates.shape[1]
+    args = (s.coordinates, side, (side / l0) ** d, part.MAX_SPLIT)
+    t_agg, grid = _best(lambda: part.partition(*args), repeats)
+    _, _, cell, shape, k, first, block_aggregate = grid
+    # the rows as the space built them (no split cell: every row unsplit, reach 1)
+    split = np.zeros(s.size, np.bool_)
+    if k.max() > 1:
+        slots = np.empty(s.size, np.int64)
+        dfl._row_slots(s.indptr, cell, tuple(shape.tolist()), first, 1, 1, slots, split)
     t_az = _best(
         lambda: dfl._az_rows(
-            s.indptr, s.indices, s.data, cx, cy, cell_aggregate, nx, reach, cols, vals
+            s.indptr, s.indices, s.data, agg, nc, cell, tuple(shape.tolist()), first,
+            block_aggregate, 1, 1, split, *rows,
         ),
         repeats,
-    )
+    )  # fmt: skip
     band = space.chol.shape[1] - 1
-    t_e, e = _best(lambda: dfl._coarse_matrix(agg, cols, vals, nc, band), repeats)
+    t_e, e = _best(lambda: dfl._coarse_matrix(agg, *rows, nc, band), repeats)
     t_chol = _best(lambda: dfl._band_cholesky(e.copy()), repeats)[0]
-    w = q.copy()
-    t_deflate = _best(lambda: dfl._deflate(w, agg, nc, cols, vals, space.chol, q), 20)[0]
+    w, c = q.copy(), np.empty(nc)
+    t_deflate = _best(lambda: dfl._deflate(w, agg, *rows, space.chol, q, c), 20)[0]
     t_coarse = _best(lambda: dfl._coarse_solve(space.chol, np.ones(nc)), 20)[0]
     return {
         "aggregates": int(nc),
@@ -170,7 +181,8 @@ def setup_costs(snap, context, repeats) -> dict:
     matvec_dot(s.indptr, s.indices, s.data, p, q)
     out = {"spmv_ms": _best(lambda: matvec_dot(s.indptr, s.indices, s.data, p, q), 20)[0]}
     for cell in (4.5, 5.0, 6.0, 8.0, 10.0):
-        out[f"deflation {cell:g} l0"] = _deflation_costs(s, cell * context.l0, q, repeats)
+        side = cell * context.l0
+        out[f"deflation {cell:g} l0"] = _deflation_costs(s, side, context.l0, q, repeats)
     t_amg, ml = _best(
         lambda: pyamg.smoothed_aggregation_solver(s.to_scipy(), symmetry="symmetric"), repeats
     )

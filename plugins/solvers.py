@@ -14,7 +14,7 @@ aggregation as a CG preconditioner whose hierarchy is reused over several steps.
 from __future__ import annotations
 
 import numpy as np
-from mpsframe_plugins.deflation import DeflationSpace
+from mpsframe_plugins.deflation import DeflationSpace, RowWork
 from mpsframe_plugins.solvers_common import (
     cg_direction,
     cg_update,
@@ -100,12 +100,19 @@ class ConjugateGradient(PressureSolver):
     summary = "conjugate gradients + Jacobi (numba), deflated coarse space, warm start"
     Params = CGParams
 
+    def __init__(self, params, context) -> None:
+        super().__init__(params, context)
+        self._work = RowWork()
+
     def solve(self, system, x0, structure_changed):
         p = self.params
         b, a = system.rhs, (system.indptr, system.indices, system.data)
         x = _start(x0, b.shape[0], p.warm_start)
         if p.deflation and b.shape[0] > 0:
-            space = DeflationSpace(*a, system.coordinates, p.deflation_cell * self.context.l0)
+            l0 = self.context.l0
+            space = DeflationSpace(
+                *a, system.coordinates, p.deflation_cell * l0, l0, work=self._work
+            )
             run = lambda x, tol, left: space.solve(*a, b, x, tol, left)[0]  # noqa: E731
         else:
             run = lambda x, tol, left: jacobi_pcg(*a, b, x, tol, left)[0]  # noqa: E731
