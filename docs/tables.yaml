@@ -246,6 +246,16 @@ tables:
   - solver_bicgstab@e068db2
   - solver_amg@e068db2
   - solver_direct@e068db2
+- id: bench-deflation-split
+  doc: docs/benchmarks.md
+  table: '| run (to t, 1 thread, cProfile) | code | PPE it./step | aggregates, band at t | `_deflated_cg`
+    | `_az_rows` | `_band_cholesky` | whole PPE solve | PPE solve per fluid particle-step |'
+  commit: '3544654'
+  runs:
+  - vsp_dam_break@478e5c5
+  - dam_break_fine@478e5c5
+  - vsp_obstacle@478e5c5
+  note: time.end 0.4 s (the obstacle 0.5 s); the single-level rows ran the code of 3af75a8
 - id: bench-variable-size
   doc: docs/benchmarks.md
   table: '| run | end | wall time | steps | fluid particles (mean) | ms/step | PPE solve | assembly |
