@@ -3313,6 +3313,214 @@ vsp_still_tank_paper@29f9181:
   diagnostics.front_neighbours: 3
   stability.max_velocity: 50.0
   stability.unconverged_solve: stop
+adaptivity_lobovsky@54ad51a:
+  seed: 0
+  scene.tank: {width: 1.61, height: 0.6, closed_top: false}
+  scene.fluid:
+  - x: [0.0, 0.6]
+    y: [0.0, 0.3]
+    velocity: [0.0, 0.0]
+  scene.wall_layers: null
+  scene.domain: null
+  scene.initial_pressure: hydrostatic
+  fluid.rho: 997.0
+  fluid.nu: 1.0e-06
+  fluid.g: 9.81
+  method.kernel: {h_factor: 2.1, type: cubic_spline}
+  method.smoothing: {pair: mean, density: own, slope: 0.0, type: per_particle}
+  method.gradient: {type: momentum_conserving}
+  method.laplacian: {type: koshizuka}
+  method.pressure: {tol: 1.0e-06, maxiter: 5000, warm_start: true, deflation: true, deflation_cell: 4.5,
+    type: cg}
+  method.surface: {threshold: 0.001, conceptual_pressure: zero, ghost_depth: 1.0, surface_smoothing: 4,
+    type: nsd}
+  method.collision: {fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2, passes: 3, swept: true, type: pairwise}
+  method.refinement: {type: none}
+  method.coalescing: {complete: 0.9, fill: 1.000000001, type: target_volume}
+  method.anti_clustering: {type: none}
+  method.shifting: {type: none}
+  method.ppe: {gamma: 0.008, source_density: predicted, negative_pressure: clamp, wall_condition: zero_gradient,
+    sound_speed: null}
+  method.normalisation: lattice
+  method.neighbours: {skin: 0.4, reorder: 20}
+  bodies: []
+  intervals.coarse: auto
+  intervals.eq23: printed
+  time.cfl: 0.5
+  time.viscous_number: 0.125
+  time.dt_max: 0.001
+  time.dt_min: 1.0e-08
+  diagnostics.front_radius: 2.0
+  diagnostics.front_neighbours: 3
+  stability.max_velocity: 50.0
+  stability.unconverged_solve: stop
+adaptivity_obstacle@829d6d0:
+  seed: 0
+  scene.tank: {width: 0.32, height: 0.24, closed_top: true}
+  scene.fluid:
+  - x: [0.0, 0.08]
+    y: [0.0, 0.16]
+    velocity: [0.0, 0.0]
+  scene.wall_layers: null
+  scene.domain: null
+  scene.initial_pressure: hydrostatic
+  fluid.rho: 988.0
+  fluid.nu: 1.0e-06
+  fluid.g: 9.8
+  method.kernel: {h_factor: 2.1, type: cubic_spline}
+  method.smoothing: {pair: mean, density: own, slope: 0.0, type: per_particle}
+  method.gradient: {type: momentum_conserving}
+  method.laplacian: {type: koshizuka}
+  method.pressure: {tol: 1.0e-08, maxiter: 5000, warm_start: true, deflation: true, deflation_cell: 4.5,
+    type: cg}
+  method.surface: {threshold: 0.01, conceptual_pressure: zero, ghost_depth: 1.0, surface_smoothing: 4,
+    type: nsd}
+  method.collision: {fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2, passes: 3, swept: true, type: pairwise}
+  method.refinement:
+    split_radius: [0.25, 0.38]
+    wall_distance: 0.9
+    coalesce_reach: 2.0
+    type: whole_particle
+  method.coalescing: {complete: 0.9, fill: 1.000000001, type: target_volume}
+  method.anti_clustering: {type: none}
+  method.shifting: {type: none}
+  method.ppe: {gamma: 0.008, source_density: predicted, negative_pressure: clamp, wall_condition: zero_gradient,
+    sound_speed: null}
+  method.normalisation: lattice
+  method.neighbours: {skin: 0.4, reorder: 20}
+  bodies:
+  - shape:
+      type: rectangle
+      x: [0.24, 0.28]
+      y: [0.03, 0.07]
+    motion:
+      type: sinusoidal
+      amplitude: [-0.5, 0.0]
+      frequency: 1.0
+      phase: [0.0, 0.0]
+    layers: null
+    type: rigid
+  intervals.coarse: auto
+  intervals.fine: [0.0229, 0.9286]
+  intervals.eq23: printed
+  time.cfl: 0.5
+  time.viscous_number: 0.125
+  time.dt_max: 0.001
+  time.dt_min: 1.0e-08
+  diagnostics.front_radius: 2.0
+  diagnostics.front_neighbours: 3
+  stability.max_velocity: 50.0
+  stability.unconverged_solve: stop
+lobovsky_vsp:
+  seed: 0
+  scene.l0: 0.0075
+  scene.tank: {width: 1.61, height: 0.6, closed_top: false}
+  scene.fluid:
+  - x: [0.0, 0.6]
+    y: [0.0, 0.3]
+    velocity: [0.0, 0.0]
+  scene.wall_layers: null
+  scene.domain: null
+  scene.initial_pressure: hydrostatic
+  fluid.rho: 997.0
+  fluid.nu: 1.0e-06
+  fluid.g: 9.81
+  method.kernel: {h_factor: 2.1, type: cubic_spline}
+  method.smoothing: {pair: mean, density: own, slope: 0.0, type: per_particle}
+  method.gradient: {type: momentum_conserving}
+  method.laplacian: {type: koshizuka}
+  method.pressure: {tol: 1.0e-06, maxiter: 5000, warm_start: true, deflation: true, deflation_cell: 4.5,
+    type: cg}
+  method.surface: {threshold: 0.01, conceptual_pressure: zero, ghost_depth: 1.0, surface_smoothing: 4,
+    type: nsd}
+  method.collision: {fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2, passes: 3, swept: true, type: pairwise}
+  method.refinement:
+    split_radius: [0.25, 0.38]
+    wall_distance: 0.9
+    coalesce_reach: 2.0
+    type: whole_particle
+  method.coalescing: {complete: 0.9, fill: 1.000000001, type: target_volume}
+  method.anti_clustering: {type: none}
+  method.shifting: {type: none}
+  method.ppe: {gamma: 0.008, source_density: predicted, negative_pressure: clamp, wall_condition: zero_gradient,
+    sound_speed: null}
+  method.normalisation: lattice
+  method.neighbours: {skin: 0.4, reorder: 20}
+  bodies: []
+  regions:
+  - volume: auto
+    reference: null
+    shape:
+      type: rectangle
+      x: [1.41, 1.61]
+      y: [0.0, 0.6]
+    type: static
+  intervals.coarse: auto
+  intervals.fine: [0.0229, 0.9286]
+  intervals.eq23: printed
+  time.cfl: 0.5
+  time.viscous_number: 0.125
+  time.dt_max: 0.001
+  time.dt_min: 1.0e-08
+  diagnostics.front_radius: 2.0
+  diagnostics.front_neighbours: 3
+  stability.max_velocity: 50.0
+  stability.unconverged_solve: stop
+mps_obstacle@54ad51a:
+  seed: 0
+  scene.l0: 0.001889822365046136
+  scene.tank: {width: 0.32, height: 0.24, closed_top: true}
+  scene.fluid:
+  - x: [0.0, 0.08]
+    y: [0.0, 0.16]
+    velocity: [0.0, 0.0]
+  scene.wall_layers: null
+  scene.domain: null
+  scene.initial_pressure: hydrostatic
+  fluid.rho: 988.0
+  fluid.nu: 1.0e-06
+  fluid.g: 9.8
+  method.kernel: {h_factor: 2.1, type: cubic_spline}
+  method.smoothing: {pair: mean, density: own, slope: 0.0, type: per_particle}
+  method.gradient: {type: momentum_conserving}
+  method.laplacian: {type: koshizuka}
+  method.pressure: {tol: 1.0e-08, maxiter: 5000, warm_start: true, deflation: true, deflation_cell: 4.5,
+    type: cg}
+  method.surface: {threshold: 0.001, conceptual_pressure: zero, ghost_depth: 1.0, surface_smoothing: 4,
+    type: nsd}
+  method.collision: {fluid_fluid: 0.5, fluid_wall: 0.9, restitution: 0.2, passes: 3, swept: true, type: pairwise}
+  method.refinement: {type: none}
+  method.coalescing: {complete: 0.9, fill: 1.000000001, type: target_volume}
+  method.anti_clustering: {type: none}
+  method.shifting: {type: none}
+  method.ppe: {gamma: 0.008, source_density: predicted, negative_pressure: clamp, wall_condition: zero_gradient,
+    sound_speed: null}
+  method.normalisation: lattice
+  method.neighbours: {skin: 0.4, reorder: 20}
+  bodies:
+  - shape:
+      type: rectangle
+      x: [0.24, 0.28]
+      y: [0.03, 0.07]
+    motion:
+      type: sinusoidal
+      amplitude: [-0.5, 0.0]
+      frequency: 1.0
+      phase: [0.0, 0.0]
+    layers: null
+    type: rigid
+  regions: []
+  intervals.coarse: auto
+  intervals.fine: auto
+  intervals.eq23: printed
+  time.cfl: 0.5
+  time.viscous_number: 0.125
+  time.dt_max: 0.001
+  time.dt_min: 1.0e-08
+  diagnostics.front_radius: 2.0
+  diagnostics.front_neighbours: 3
+  stability.max_velocity: 50.0
+  stability.unconverged_solve: stop
 vsp_vs_avsp@178576e:
   seed: 0
   scene.tank: {width: 0.32, height: 0.24, closed_top: true}

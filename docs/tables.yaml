@@ -502,6 +502,22 @@ tables:
   runs:
   - hydrostatic
   - hydrostatic_least_squares
+- id: adaptivity-lobovsky
+  doc: docs/avsp.md
+  table: '| point | mean particles | CPU (x fine) | RMS S1 / S2 / S3 | peak error S1 / S2 | plateau error
+    S1 / S2 / S3 | max speed (m/s) |'
+  commit: 54ad51a
+  runs:
+  - adaptivity_lobovsky@54ad51a
+  - lobovsky_vsp
+- id: adaptivity-obstacle
+  doc: docs/avsp.md
+  table: '| point | mean particles | CPU (x fine) | first impact | return | near-body depth (mm) |
+    max speed (m/s) |'
+  commit: 829d6d0
+  runs:
+  - adaptivity_obstacle@829d6d0
+  - mps_obstacle@54ad51a
 - id: least-squares-stability
   doc: docs/vsp.md
   table: '| scene | eq. 9 + eq. 11 (default) | least squares, own surface estimate | least squares,
@@ -930,6 +946,14 @@ runs:
       method.collision.passes: 1
       method.collision.swept: false
       time.cfl: 0.2
+  adaptivity_lobovsky@54ad51a:
+    sweep: configs/sweeps/adaptivity_lobovsky.yaml
+  adaptivity_obstacle@829d6d0:
+    sweep: configs/sweeps/adaptivity_obstacle.yaml
+  lobovsky_vsp:
+    config: configs/lobovsky_vsp.yaml
+  mps_obstacle@54ad51a:
+    config: configs/mps_obstacle.yaml
   vsp_vs_avsp@178576e:
     sweep: configs/sweeps/vsp_vs_avsp.yaml
     set:
