@@ -285,8 +285,16 @@ def test_shipped_sweeps_have_the_intended_points():
         "time_step_obstacle.yaml", "time_step_l80.yaml", "ppe_tolerance.yaml",
         "wall_pressure_noise.yaml", "collision_swept.yaml", "lobovsky_pressure.yaml",
         "shifting.yaml", "lobovsky_ensemble.yaml", "core_step_obstacle.yaml",
-        "core_step_vsp_dam_break.yaml",
+        "core_step_vsp_dam_break.yaml", "adaptivity_lobovsky.yaml", "adaptivity_obstacle.yaml",
     }  # fmt: skip
+    chart = load_sweep(SWEEPS / "adaptivity_lobovsky.yaml")  # the speed-accuracy chart's points
+    assert [p.variant for p in chart.points] == ["h20", "h40", "h60", "h80", "fine", "vsp", "flow"]
+    (h40,) = [p for p in chart.points if p.variant == "h40"]
+    assert h40.config_hash == config_hash(load_config(CONFIGS / "lobovsky_dam_break.yaml"))
+    chart = load_sweep(SWEEPS / "adaptivity_obstacle.yaml")
+    (avsp,) = [p for p in chart.points if p.variant == "avsp"]
+    assert avsp.config_hash == config_hash(load_config(CONFIGS / "avsp_obstacle.yaml"))
+    assert len(chart.points) == 7
     stability = load_sweep(SWEEPS / "stability.yaml")
     assert len(stability.points) == 7 * 5 * 3
     lobovsky = load_sweep(SWEEPS / "lobovsky_pressure.yaml")
