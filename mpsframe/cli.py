@@ -28,12 +28,15 @@ __all__ = ["main", "build_parser", "InputError", "EXIT_OK", "EXIT_INPUT", "EXIT_
 
 
 def _load(args, advise: bool = False):
-    """The config of ``args``; with ``advise``, print a one-line warning on stderr for each
-    setting outside the range measured stable (``mpsframe.config.stability_advice``)."""
+    """The config of ``args`` (``MPSFRAME_SET``, then ``--set``); with ``advise``, print a
+    one-line warning on stderr for each setting outside the range measured stable
+    (``mpsframe.config.stability_advice``)."""
+    from mpsframe.cli_env import blaming_env, with_env
     from mpsframe.config import load_config
     from mpsframe.config.stability_advice import stability_warnings
 
-    config = load_config(args.config, args.set, argument="--set")
+    with blaming_env(args.set):
+        config = load_config(args.config, with_env(args.set), argument="--set")
     if advise:
         for warning in stability_warnings(config):
             print(f"mpsframe: warning: {warning}", file=sys.stderr)
@@ -290,6 +293,7 @@ def cmd_sweep(args) -> int:
     import signal
     from collections import Counter
 
+    from mpsframe.cli_env import blaming_env, with_env
     from mpsframe.sweep import RESULTS, SweepError, sweep
 
     def terminated(signum, frame):  # `kill PID` stops the workers too, like Ctrl-C
@@ -300,16 +304,17 @@ def cmd_sweep(args) -> int:
     except ValueError:  # not the main thread
         previous = None
     try:
-        rows = sweep(
-            args.sweep,
-            args.output,
-            jobs=args.jobs,
-            dask=args.dask,
-            resume=args.resume,
-            overrides=args.set,
-            progress=not args.quiet,
-            argument="--set",
-        )
+        with blaming_env(args.set):
+            rows = sweep(
+                args.sweep,
+                args.output,
+                jobs=args.jobs,
+                dask=args.dask,
+                resume=args.resume,
+                overrides=with_env(args.set),
+                progress=not args.quiet,
+                argument="--set",
+            )
     except SweepError as exc:
         raise InputError(str(exc)) from None
     except KeyboardInterrupt:
@@ -405,7 +410,8 @@ def build_parser() -> argparse.ArgumentParser:
             action="append",
             default=[],
             metavar="PATH=VALUE",
-            help="override one setting, e.g. --set method.pressure.tol=1e-6 (repeatable)",
+            help="override one setting, e.g. --set method.pressure.tol=1e-6 (repeatable; "
+            "applied after those of MPSFRAME_SET)",
         )
         return p
 
