@@ -12,6 +12,7 @@ import os
 import sys
 from pathlib import Path
 
+from mpsframe.cli_compile import add_compile_command
 from mpsframe.cli_errors import (
     EXIT_DIVERGED,
     EXIT_INPUT,
@@ -57,6 +58,14 @@ def _threads(value: str) -> str | int:
 
 
 def cmd_run(args) -> int:
+    """Run, saying on stderr when numba compiles (once after install; not with ``-q``)."""
+    from mpsframe.compile_notice import CompileNotice
+
+    with CompileNotice(announce=not args.quiet):
+        return _run(args)
+
+
+def _run(args) -> int:
     from mpsframe.config import ConfigError
     from mpsframe.output.checkpoint import ResumeError
     from mpsframe.output.hdf5 import OutputExistsError, check_output_path
@@ -418,7 +427,8 @@ def build_parser() -> argparse.ArgumentParser:
     run = with_config(sub.add_parser("run", help="run a simulation"))
     run.add_argument("-o", "--output", help="HDF5 output file (default: output.path)")
     run.add_argument("--overwrite", action="store_true", help="replace an existing output file")
-    run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run.add_argument("-q", "--quiet", action="store_true",
+                     help="no progress bar, no notice of compiling")  # fmt: skip
     run.add_argument(
         "--resume", metavar="RUN.h5", help="continue RUN.h5 from its last checkpoint"
     )
@@ -449,6 +459,7 @@ def build_parser() -> argparse.ArgumentParser:
     iv.set_defaults(func=cmd_intervals)
     _add_output_commands(sub)
     _add_sweep_commands(sub)
+    add_compile_command(sub)
     return parser
 
 

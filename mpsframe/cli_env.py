@@ -1,5 +1,5 @@
 """``MPSFRAME_SET``: ``--set`` overrides from the environment, for every command that reads a
-config (run, validate, show-config, sweep).
+config (run, validate, show-config, sweep, compile).
 
 Its value is shell words, each a ``path=value`` as ``--set`` takes it
 (``MPSFRAME_SET="time.end=0.25 output.frame_interval=0.05"``; quote a value holding spaces).

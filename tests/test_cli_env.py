@@ -45,7 +45,7 @@ def test_the_variable_applies_before_the_command_line(capsys, monkeypatch):
         ("=1", "config error: MPSFRAME_SET: bad path ''"),
     ],
 )
-@pytest.mark.parametrize("command", ["run", "validate", "show-config"])
+@pytest.mark.parametrize("command", ["run", "validate", "show-config", "compile"])
 def test_a_bad_item_is_one_line_naming_the_variable_and_the_path(
     capsys, monkeypatch, tmp_path, command, value, message
 ):
