@@ -67,7 +67,7 @@ def cmd_run(args) -> int:
 
 def _run(args) -> int:
     from mpsframe.config import ConfigError
-    from mpsframe.output.checkpoint import ResumeError
+    from mpsframe.output.checkpoint import ResumeError, checkpoint_position
     from mpsframe.output.hdf5 import OutputExistsError, check_output_path
     from mpsframe.simulation import Simulation
 
@@ -77,6 +77,8 @@ def _run(args) -> int:
         if not resume.is_file():
             raise InputError(f"cannot resume: no run file {resume}")
         sim = Simulation(config, output=resume, progress=not args.quiet, threads=args.threads)
+        if (at := checkpoint_position(resume)) is not None:
+            print(f"resuming {resume} from its checkpoint at t = {at[0]:.4g} s (step {at[1]})")
     else:
         resume = None
         sim = Simulation(

@@ -217,3 +217,20 @@ def test_a_checkpoint_with_more_frames_than_the_run_file_is_refused(tmp_path, ca
     assert rc == 2 and err.count("\n") == 1
     assert f"from {cp_path}: the checkpoint was taken after {cp.frames_written + 3} frames" in err
     assert f"r.h5 holds {cp.frames_written} and" in err
+
+
+def test_a_resume_says_the_checkpoint_it_starts_from(tmp_path, capsys):
+    """Issue 23: a resumed run names the time and step of its checkpoint, which the
+    README walkthrough checks to see that a resume really resumed."""
+    from mpsframe.output.checkpoint import checkpoint_position, read_checkpoint
+
+    out = tmp_path / "r.h5"
+    assert checkpoint_position(out) is None
+    assert _run(capsys, "-o", out, "--set", "time.end=0.07", *EVERY)[0] == 0
+    cp = read_checkpoint(checkpoint_path(out))
+    assert checkpoint_position(out) == (cp.time, cp.step) and 0.05 <= cp.time < 0.07
+    rc, stdout, _ = _run(capsys, "--resume", out, "--set", "time.end=0.1", *EVERY)
+    assert rc == 0
+    assert stdout.splitlines()[0] == (f"resuming {out} from its checkpoint at "
+                                      f"t = {cp.time:.4g} s (step {cp.step})")  # fmt: skip
+    assert "to t = 0.1 s" in stdout.splitlines()[1]

@@ -42,6 +42,16 @@ def remove_checkpoint(run_path: str | Path) -> None:
         stale.unlink(missing_ok=True)
 
 
+def checkpoint_position(run_path: str | Path) -> tuple[float, int] | None:
+    """(time, step) of the checkpoint next to ``run_path``, or None when there is none or it
+    cannot be read (resuming then reports why)."""
+    try:
+        with h5py.File(checkpoint_path(run_path), "r", locking=False) as f:
+            return float(f.attrs["time"]), int(f.attrs["step"])
+    except (OSError, KeyError, ValueError, TypeError):
+        return None
+
+
 def parse_interval(value: float | str | None) -> tuple[str, float] | None:
     """``0.1`` -> ('sim', 0.1) simulated seconds; ``'10min'`` -> ('wall', 600.0)."""
     if value is None:
