@@ -1,10 +1,11 @@
-# Every table of docs/*.md and the README's measured paragraphs, and what each measured one
-# was measured with (checked by tests/test_doc_tables.py; tool: docs/scripts/tables.py).
+# Every table of docs/*.md and the measured paragraphs of the README and docs/, and what each
+# measured one was measured with (checked by tests/test_doc_tables.py; tool:
+# docs/scripts/tables.py).
 #
 # depends: the settings (dotted config paths; a section stands for everything below it) that
 #   a measured table's numbers depend on.
-# tables: one entry per table of docs/ (table: its header row) or README paragraph (anchor: a
-#   snippet of it).  measured: false marks a reference table (what: what it lists).  A measured
+# tables: one entry per table of docs/ (table: its header row) or measured paragraph of the
+#   README or a docs page (anchor: a snippet of it, on one line of the file).  measured: false marks a reference table (what: what it lists).  A measured
 #   entry names the commit whose code its numbers were measured on and its runs; a note
 #   (<sub>Measured at ...</sub>, written by `docs/scripts/tables.py notes`) under the table
 #   repeats them.  note: what the rows measured elsewhere or with other settings say.
@@ -535,20 +536,20 @@ tables:
   - entry_criterion@178576e
 - id: readme-main-example
   doc: README.md
-  anchor: in about half a minute on 2 cores (27 s measured at
+  anchor: in about half a minute on 2 cores (27 s
   commit: babede8
   runs:
   - mps_obstacle@478e5c5
   - avsp_obstacle@478e5c5
   note: the wall time on 2 threads at babede8, the reductions from the one-thread runs at 478e5c5
-- id: readme-dam-break
-  doc: README.md
+- id: usage-dam-break
+  doc: docs/usage.md
   anchor: to t = 1 s, about 22 s on 2 cores
   commit: 9da9b96
   runs:
   - dam_break
-- id: readme-speed
-  doc: README.md
+- id: measurements-speed
+  doc: docs/measurements.md
   anchor: '- **Speed** (commit 9da9b96): the L/40 dam break'
   commit: 9da9b96
   runs:
@@ -556,16 +557,16 @@ tables:
   - dam_break-tol1e-08
   - dam_break_l80-tol1e-08
   - dam_break_l160-tol1e-08
-- id: readme-accuracy
-  doc: README.md
+- id: measurements-accuracy
+  doc: docs/measurements.md
   anchor: '- **Accuracy** (commit 0ae5e1d): the front against'
   commit: 0ae5e1d
   runs:
   - dam_break_l20
   - dam_break
   - dam_break_l80
-- id: readme-variable-size
-  doc: README.md
+- id: measurements-variable-size
+  doc: docs/measurements.md
   anchor: '- **Variable-size particles**'
   commit: 478e5c5
   runs:

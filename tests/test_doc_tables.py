@@ -63,13 +63,14 @@ def test_the_vsp_cost_table_states_the_settings_it_was_measured_with():
     """Issue 24: docs/vsp.md's 0.66x / 0.62x were measured when the fine run took cfl 0.2, the
     PPE to 1e-8 and the end-of-step collision; the manifest says so, and the README, which
     quoted them as the shipped configs' cost, now quotes the configs at their own defaults
-    (issue 20: 0.94x)."""
+    (issue 20: 0.94x; the paragraph moved to docs/measurements.md with issue 23)."""
     entry = next(e for e in MANIFEST["tables"] if e["id"] == "vsp-cost")
     fine = MANIFEST["runs"][next(n for n in entry["runs"] if "dam_break_fine" in n)]
     assert fine["set"]["time.cfl"] == 0.2 and fine["set"]["method.pressure.tol"] == 1e-8
     assert fine["set"]["method.collision.swept"] is False
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert "0.66x" not in readme and "costs 0.94x the fine run to 1 s" in readme
+    summary = " ".join((ROOT / "docs" / "measurements.md").read_text().split())
+    assert "0.66x" not in readme + summary and "costs 0.94x the fine run to 1 s" in summary
 
 
 def test_the_lock_file_is_what_record_writes(tmp_path):

@@ -28,6 +28,7 @@ runs() {
     run dam_break_fine dam_break_fine; wait         # single resolution at 0.005/sqrt(7) m, 5 s
     run mps_obstacle mps_obstacle &                 # reference of the obstacle study
     run vsp_dam_break_moving_1s vsp_dam_break_moving --set time.end=1.0; wait
+    run avsp_obstacle avsp_obstacle                 # the README's main example
     run vsp_dam_break_eq23_corrected_1s vsp_dam_break --set time.end=1.0 --set intervals.eq23=corrected &
     run vsp_dam_break_moving_fast vsp_dam_break_moving --set 'regions.0.motion.amplitude=[-1.0, 0.0]' \
         --set regions.0.motion.frequency=1.0 --set time.end=0.3; wait
@@ -51,7 +52,11 @@ one() { ls $1 | head -1; }  # the run file of a sweep point (its name ends in it
 
 figures() {
     mkdir -p "$F"
-    # single resolution: front, diagnostics, snapshots, animation (README, docs/outputs.md)
+    # the README's picture of the main example (keep it under 200 kB)
+    mpsframe plot $P/avsp_obstacle.h5 snapshot --time 1.0 --color diameter \
+        -o $F/avsp_obstacle_readme.png
+
+    # single resolution: front, diagnostics, snapshots, animation (docs/usage.md, docs/outputs.md)
     mpsframe plot $P/dam_break.h5 front -o $F/dam_break_front.png
     mpsframe plot $P/dam_break.h5 diagnostics -o $F/dam_break_diagnostics.png
     mpsframe plot $P/dam_break.h5 snapshot --time 0.2 --time 0.4 --time 0.6 --time 1.0 \

@@ -1,10 +1,11 @@
 """The measured tables of docs/ and the README against the configs they were measured with.
 
-``docs/tables.yaml`` lists every table of ``docs/*.md`` (by its header row) and the README's
-measured paragraphs (by a snippet): a reference table says what it is, a measured one names the
-commit its numbers were measured on and its runs, each a config with the ``--set`` overrides
-the measurement used (``set``) and the settings the numbers depend on with the values they had
-(``runs``; their values, recorded by ``record``, in ``docs/tables.lock.yaml``).
+``docs/tables.yaml`` lists every table of ``docs/*.md`` (by its header row) and the measured
+paragraphs of the README and docs pages (by a snippet): a reference table says what it is, a
+measured one names the commit its numbers were measured on and its runs, each a config with
+the ``--set`` overrides the measurement used (``set``) and the settings the numbers depend on
+with the values they had (``runs``; their values, recorded by ``record``, in
+``docs/tables.lock.yaml``).
 ``tests/test_doc_tables.py`` fails when
 
 - a table of docs/ has no entry, or an entry no table;
