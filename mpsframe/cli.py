@@ -22,6 +22,7 @@ from mpsframe.cli_errors import (
     failure_text,
     finite_number,
     output_command,
+    positive_integer,
     reporting_errors,
 )
 
@@ -49,12 +50,11 @@ def _threads(value: str) -> str | int:
     if value == "auto":
         return value
     try:
-        n = int(value)
-    except ValueError:
-        n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected auto or a positive integer, got {value!r}")
-    return n
+        return positive_integer(value)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(
+            f"expected auto or a positive integer, got {value!r}"
+        ) from None
 
 
 def cmd_run(args) -> int:

@@ -12,25 +12,13 @@ compiled by the first run that reaches them, which then says so.
 
 from __future__ import annotations
 
-import argparse
 import tempfile
 import time
 from pathlib import Path
 
-from mpsframe.cli_errors import EXIT_OK
+from mpsframe.cli_errors import EXIT_OK, positive_integer
 
 __all__ = ["add_compile_command", "cmd_compile"]
-
-
-def _steps(value: str) -> int:
-    """``--steps``: a positive integer."""
-    try:
-        n = int(value)
-    except ValueError:
-        n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {value!r}")
-    return n
 
 
 def add_compile_command(sub) -> None:
@@ -43,7 +31,7 @@ def add_compile_command(sub) -> None:
         "--set", action="append", default=[], metavar="PATH=VALUE",
         help="override one setting of every config (repeatable)",
     )  # fmt: skip
-    p.add_argument("--steps", type=_steps, default=10,
+    p.add_argument("--steps", type=positive_integer, default=10,
                    help="steps taken per config (default: 10)")  # fmt: skip
     p.set_defaults(func=cmd_compile)
 

@@ -37,6 +37,17 @@ def finite_number(value: str) -> float:
     return number
 
 
+def positive_integer(value: str) -> int:
+    """A positive integer (an argparse type)."""
+    try:
+        number = int(value)
+    except ValueError:
+        number = 0
+    if number < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {value!r}")
+    return number
+
+
 def os_error_text(exc: OSError) -> str:
     """An OSError in one line: the file(s) and the reason, without the errno."""
     if not exc.strerror:

@@ -4,23 +4,11 @@ docs/scripts/tables.py; issue 24, point 6)."""
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-
 import pytest
 import yaml
-from conftest import CONFIGS, ROOT
+from conftest import CONFIGS, ROOT, load_script
 
-
-def _tool():
-    spec = importlib.util.spec_from_file_location("doc_tables", ROOT / "docs/scripts/tables.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["doc_tables"] = module  # dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
-
-
-TOOL = _tool()
+TOOL = load_script("doc_tables", ROOT / "docs" / "scripts" / "tables.py")
 MANIFEST = TOOL.load_manifest()
 
 

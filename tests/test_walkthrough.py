@@ -13,24 +13,12 @@ numba cache starts empty, as after an install, so the first run must say it comp
 
 from __future__ import annotations
 
-import importlib.util
 import re
-import sys
 
 import pytest
-from conftest import ROOT
+from conftest import ROOT, load_script
 
-
-def _tool():
-    path = ROOT / "docs" / "scripts" / "walkthrough.py"
-    spec = importlib.util.spec_from_file_location("walkthrough", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["walkthrough"] = module  # dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
-
-
-TOOL = _tool()
+TOOL = load_script("walkthrough", ROOT / "docs" / "scripts" / "walkthrough.py")
 COMMANDS = TOOL.walkthrough()
 NOTICE = "mpsframe: compiling the numba loops once after install"
 COMPILED = re.compile(r"mpsframe: compiled \d+ numba loops in [0-9.]+ s")
