@@ -20,6 +20,9 @@ from mpsframe.state import Kind, ParticleState
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "configs"
+# the tests run the configs as written: overrides a shell exported (mpsframe/cli_env.py) would
+# change what every command of the suite reads; the tests of the variable set it themselves
+os.environ.pop("MPSFRAME_SET", None)
 
 
 def load_script(name: str, path: Path):
