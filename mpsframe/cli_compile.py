@@ -6,8 +6,8 @@ numba keeps them in its cache.  This command takes that minute when it suits: af
 install, when building an image, or on each machine of a dask cluster before its workers start
 (every worker process of a fresh install would otherwise compile the same loops at the same
 time).  It builds each config's scene and takes its first ``--steps`` steps in memory (no run
-file); loops that only later steps reach (coalescing, once particles leave a fine region) are
-compiled by the first run that reaches them, which then says so.
+file); a loop that only a later step reaches (it depends on the flow: the first coalescing,
+say) is compiled by the first run that reaches it, which then says so.
 """
 
 from __future__ import annotations
@@ -18,7 +18,11 @@ from pathlib import Path
 
 from mpsframe.cli_errors import EXIT_OK, positive_integer
 
-__all__ = ["add_compile_command", "cmd_compile"]
+__all__ = ["add_compile_command", "cmd_compile", "STEPS"]
+
+#: steps per config: some loops are first called well into a run (the collision's rows of
+#: touched pairs after 20-30 steps of the dam breaks, AVSP's first coalescing near step 200)
+STEPS = 300
 
 
 def add_compile_command(sub) -> None:
@@ -31,8 +35,8 @@ def add_compile_command(sub) -> None:
         "--set", action="append", default=[], metavar="PATH=VALUE",
         help="override one setting of every config (repeatable)",
     )  # fmt: skip
-    p.add_argument("--steps", type=positive_integer, default=10,
-                   help="steps taken per config (default: 10)")  # fmt: skip
+    p.add_argument("--steps", type=positive_integer, default=STEPS,
+                   help=f"steps taken per config (default: {STEPS})")  # fmt: skip
     p.set_defaults(func=cmd_compile)
 
 
@@ -65,15 +69,22 @@ def cmd_compile(args) -> int:
 def _step(config, output: Path, steps: int) -> None:
     """Build the simulation and take ``steps`` steps without writing a file (the writers are
     never started); stops early at ``time.end`` or when the run diverges."""
+    import numba
+
     from mpsframe.guard import Diverged
     from mpsframe.simulation import Simulation
 
-    sim = Simulation(config, output=output)
-    sim.prepare()
-    for _ in range(steps):
-        if sim.time >= sim.settings.end - 1e-12:
-            break
-        try:
+    threads = numba.get_num_threads()
+    # one thread: the steps are not the point, and more threads than the cores other processes
+    # leave free make numba's parallel loops spin (what `run --threads auto` adapts to)
+    sim = Simulation(config, output=output, threads=1)
+    try:
+        sim.prepare()
+        for _ in range(steps):
+            if sim.time >= sim.settings.end - 1e-12:
+                break
             sim.step()
-        except Diverged:  # what the steps so far reached is compiled; `run` reports the rest
-            break
+    except Diverged:  # what the steps so far reached is compiled; `run` reports the rest
+        pass
+    finally:
+        numba.set_num_threads(threads)

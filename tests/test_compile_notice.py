@@ -82,9 +82,13 @@ def test_functions_without_a_cache_and_quiet_runs_say_nothing(tmp_path):
 
 
 def test_compile_writes_nothing_and_says_what_it_compiled(capsys, tmp_path, monkeypatch):
+    import numba
+
     monkeypatch.chdir(tmp_path)
+    threads = numba.get_num_threads()
     rc, out, err = cli(capsys, "compile", CONFIGS / "dam_break_l20.yaml", "--steps", "2")
     assert rc == 0 and err == ""
+    assert numba.get_num_threads() == threads  # it steps on one thread, then gives them back
     (line,) = out.strip().splitlines()
     assert re.fullmatch(
         rf"{CONFIGS / 'dam_break_l20.yaml'}: (compiled \d+ numba loops in [0-9.]+ s|"
