@@ -542,6 +542,23 @@ tables:
   - mps_obstacle@478e5c5
   - avsp_obstacle@478e5c5
   note: the wall time on 2 threads at babede8, the reductions from the one-thread runs at 478e5c5
+- id: readme-compile
+  doc: README.md
+  anchor: 'The first run after an install compiles the numba loops first: 50 s'
+  commit: e9b6070
+  runs:
+  - avsp_obstacle@478e5c5
+  - dam_break
+  note: the compile time the first run reports, on 2 cores shared with other processes
+- id: fresh-install
+  doc: docs/measurements.md
+  table: '| step (fresh clone, empty numba cache) | wall time | of which compiling |'
+  commit: e9b6070
+  runs:
+  - avsp_obstacle@478e5c5
+  - dam_break
+  note: the compile rows at e125a1a (300 steps on one thread; at e9b6070, 10 steps left 5 loops
+    to the run after it); one 2-core machine shared with another engineer's processes
 - id: usage-dam-break
   doc: docs/usage.md
   anchor: to t = 1 s, about 22 s on 2 cores

@@ -23,7 +23,7 @@ __all__ = ["CompileNotice", "ANNOUNCEMENT", "ESTIMATE"]
 
 #: the compile time of a fresh install's first run of the main example on 2 cores
 #: (docs/measurements.md#fresh-install; docs/scripts/fresh_install_timing.sh measures it)
-ESTIMATE = "about a minute on 2 cores"
+ESTIMATE = "about 50 s on 2 cores"
 ANNOUNCEMENT = (
     f"mpsframe: compiling the numba loops once after install ({ESTIMATE}; "
     "later runs load them from the cache)"
