@@ -12,6 +12,7 @@ import os
 import sys
 from pathlib import Path
 
+from mpsframe.cli_compile import add_compile_command
 from mpsframe.cli_errors import (
     EXIT_DIVERGED,
     EXIT_INPUT,
@@ -21,6 +22,7 @@ from mpsframe.cli_errors import (
     failure_text,
     finite_number,
     output_command,
+    positive_integer,
     reporting_errors,
 )
 
@@ -28,12 +30,15 @@ __all__ = ["main", "build_parser", "InputError", "EXIT_OK", "EXIT_INPUT", "EXIT_
 
 
 def _load(args, advise: bool = False):
-    """The config of ``args``; with ``advise``, print a one-line warning on stderr for each
-    setting outside the range measured stable (``mpsframe.config.stability_advice``)."""
+    """The config of ``args`` (``MPSFRAME_SET``, then ``--set``); with ``advise``, print a
+    one-line warning on stderr for each setting outside the range measured stable
+    (``mpsframe.config.stability_advice``)."""
+    from mpsframe.cli_env import blaming_env, with_env
     from mpsframe.config import load_config
     from mpsframe.config.stability_advice import stability_warnings
 
-    config = load_config(args.config, args.set, argument="--set")
+    with blaming_env(args.set):
+        config = load_config(args.config, with_env(args.set), argument="--set")
     if advise:
         for warning in stability_warnings(config):
             print(f"mpsframe: warning: {warning}", file=sys.stderr)
@@ -45,17 +50,24 @@ def _threads(value: str) -> str | int:
     if value == "auto":
         return value
     try:
-        n = int(value)
-    except ValueError:
-        n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected auto or a positive integer, got {value!r}")
-    return n
+        return positive_integer(value)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(
+            f"expected auto or a positive integer, got {value!r}"
+        ) from None
 
 
 def cmd_run(args) -> int:
+    """Run, saying on stderr when numba compiles (once after install; not with ``-q``)."""
+    from mpsframe.compile_notice import CompileNotice
+
+    with CompileNotice(announce=not args.quiet):
+        return _run(args)
+
+
+def _run(args) -> int:
     from mpsframe.config import ConfigError
-    from mpsframe.output.checkpoint import ResumeError
+    from mpsframe.output.checkpoint import ResumeError, checkpoint_position
     from mpsframe.output.hdf5 import OutputExistsError, check_output_path
     from mpsframe.simulation import Simulation
 
@@ -65,6 +77,8 @@ def cmd_run(args) -> int:
         if not resume.is_file():
             raise InputError(f"cannot resume: no run file {resume}")
         sim = Simulation(config, output=resume, progress=not args.quiet, threads=args.threads)
+        if (at := checkpoint_position(resume)) is not None:
+            print(f"resuming {resume} from its checkpoint at t = {at[0]:.4g} s (step {at[1]})")
     else:
         resume = None
         sim = Simulation(
@@ -290,6 +304,7 @@ def cmd_sweep(args) -> int:
     import signal
     from collections import Counter
 
+    from mpsframe.cli_env import blaming_env, with_env
     from mpsframe.sweep import RESULTS, SweepError, sweep
 
     def terminated(signum, frame):  # `kill PID` stops the workers too, like Ctrl-C
@@ -300,16 +315,17 @@ def cmd_sweep(args) -> int:
     except ValueError:  # not the main thread
         previous = None
     try:
-        rows = sweep(
-            args.sweep,
-            args.output,
-            jobs=args.jobs,
-            dask=args.dask,
-            resume=args.resume,
-            overrides=args.set,
-            progress=not args.quiet,
-            argument="--set",
-        )
+        with blaming_env(args.set):
+            rows = sweep(
+                args.sweep,
+                args.output,
+                jobs=args.jobs,
+                dask=args.dask,
+                resume=args.resume,
+                overrides=with_env(args.set),
+                progress=not args.quiet,
+                argument="--set",
+            )
     except SweepError as exc:
         raise InputError(str(exc)) from None
     except KeyboardInterrupt:
@@ -405,14 +421,16 @@ def build_parser() -> argparse.ArgumentParser:
             action="append",
             default=[],
             metavar="PATH=VALUE",
-            help="override one setting, e.g. --set method.pressure.tol=1e-6 (repeatable)",
+            help="override one setting, e.g. --set method.pressure.tol=1e-6 (repeatable; "
+            "applied after those of MPSFRAME_SET)",
         )
         return p
 
     run = with_config(sub.add_parser("run", help="run a simulation"))
     run.add_argument("-o", "--output", help="HDF5 output file (default: output.path)")
     run.add_argument("--overwrite", action="store_true", help="replace an existing output file")
-    run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run.add_argument("-q", "--quiet", action="store_true",
+                     help="no progress bar, no notice of compiling")  # fmt: skip
     run.add_argument(
         "--resume", metavar="RUN.h5", help="continue RUN.h5 from its last checkpoint"
     )
@@ -443,6 +461,7 @@ def build_parser() -> argparse.ArgumentParser:
     iv.set_defaults(func=cmd_intervals)
     _add_output_commands(sub)
     _add_sweep_commands(sub)
+    add_compile_command(sub)
     return parser
 
 

@@ -20,6 +20,21 @@ from mpsframe.state import Kind, ParticleState
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "configs"
+# the tests run the configs as written: overrides a shell exported (mpsframe/cli_env.py) would
+# change what every command of the suite reads; the tests of the variable set it themselves
+os.environ.pop("MPSFRAME_SET", None)
+
+
+def load_script(name: str, path: Path):
+    """A tool of docs/scripts/ (not a package) imported as module ``name``."""
+    import importlib.util
+    import sys
+
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
 
 
 @pytest.fixture(scope="session")
